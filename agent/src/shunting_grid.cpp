@@ -7,27 +7,27 @@
 namespace shoal::agent {
 namespace {
 
-// One step over raw column-major storage, as two plain loops the compiler
+// One step over raw column-major storage, as plain loops the compiler
 // vectorises (the Eigen expression form took 8 passes over the grid). Every
 // cell does the floating-point operations of total_inputs() and of the update
 // formula in the same order, so the results are bit-identical to them; the
 // AVX2 clone changes the vector width only. Never add a clone with FMA: GCC
 // contracts a*b+c into one rounding even in ISO mode, which changes results.
-// Columns of cells per block, so that a block's scratch (three padded arrays)
+// Columns of cells per block, so that a block's scratch (two padded arrays)
 // stays in L1: a small map is one block, a large one goes 8 columns at a time.
 int block_columns(int w, int h) {
   constexpr std::size_t kScratchBytes = 24 * 1024;
-  const auto whole = static_cast<std::size_t>(w + 2) * static_cast<std::size_t>(h + 2) * 3 * sizeof(double);
+  const auto whole = static_cast<std::size_t>(w + 2) * static_cast<std::size_t>(h + 2) * 2 * sizeof(double);
   return whole <= kScratchBytes ? h : std::min(h, 8);
 }
 
 struct StepBuffers {
-  const double* x;      // padded activity, (w+2) x (h+2), column-major
-  const double* input;  // w x h, column-major
-  double* pos;          // block scratch, (w+2) x (block_columns+2): [x]+
-  double* neg;          // block scratch: [x - sigma]-
-  double* in;           // block scratch: I, padded like x
-  double* next;         // padded output
+  const double* x;          // padded activity, (w+2) x (h+2), column-major
+  const double* input_pos;  // [I]+, padded like x
+  const double* input_neg;  // [I]-, padded like x
+  double* pos;              // block scratch, (w+2) x (block_columns+2): [x]+
+  double* neg;              // block scratch: [x - sigma]-
+  double* next;             // padded output
   int w, h;
 };
 
@@ -38,11 +38,13 @@ struct StepConstants {
 // The cells of a block of columns, walked as one vector from its first to its
 // last cell: every neighbour is then at a fixed offset (+-1, +-ld, +-ld+-1)
 // and there is no per-column remainder. The border cells walked over are
-// computed too and zeroed afterwards. Arrays are block-local except x, out.
-template <bool Diagonal>
+// computed too and zeroed afterwards. Arrays are block-local except x, the
+// inputs and out. Unit: B = D = beta = 1 (the paper's values), where the
+// products by them are exact and are left out.
+template <bool Diagonal, bool Unit>
 inline void block_cells(int w, int columns, const double* __restrict x, const double* __restrict pos,
-                        const double* __restrict neg, const double* __restrict in, double* __restrict out,
-                        const StepConstants& k) {
+                        const double* __restrict neg, const double* __restrict in_pos,
+                        const double* __restrict in_neg, double* __restrict out, const StepConstants& k) {
   const int ld = w + 2;
   const int first = ld + 1, last = ld * columns + w;
   for (int i = first; i <= last; ++i) {
@@ -52,9 +54,16 @@ inline void block_cells(int w, int columns, const double* __restrict x, const do
       se = se + k.w_diag * (((pos[i - ld - 1] + pos[i - ld + 1]) + pos[i + ld - 1]) + pos[i + ld + 1]);
       si = si + k.w_diag * (((neg[i - ld - 1] + neg[i - ld + 1]) + neg[i + ld - 1]) + neg[i + ld + 1]);
     }
-    se = se + std::max(in[i], 0.0);
-    si = k.beta * si + std::max(-in[i], 0.0);
-    const double v = (x[i] + k.dt * (k.B * se - k.D * si)) / (1.0 + k.dt * ((k.A + se) + si));
+    se = se + in_pos[i];
+    double drive;
+    if constexpr (Unit) {
+      si = si + in_neg[i];
+      drive = se - si;
+    } else {
+      si = k.beta * si + in_neg[i];
+      drive = k.B * se - k.D * si;
+    }
+    const double v = (x[i] + k.dt * drive) / (1.0 + k.dt * ((k.A + se) + si));
     out[i] = std::abs(v) < ShuntingGrid::kFlushBelow ? 0.0 : v;
   }
   for (int c = 1; c < columns; ++c) {
@@ -70,32 +79,27 @@ inline void rectify(int n, const double* __restrict x, double* __restrict pos, d
   }
 }
 
-inline void copy_input(int w, int columns, const double* __restrict input, double* __restrict in) {
-  const int ld = w + 2;
-  for (int c = 0; c < columns; ++c) {
-    for (int r = 0; r < w; ++r) in[(c + 1) * ld + 1 + r] = input[c * w + r];
-  }
-}
-
-template <bool Diagonal>
+template <bool Diagonal, bool Unit>
 inline void sweep(const StepBuffers& b, const StepConstants& k) {
   const int ld = b.w + 2;
   const int block = block_columns(b.w, b.h);
   for (int c0 = 0; c0 < b.h; c0 += block) {
     const int columns = std::min(block, b.h - c0);
+    const int at = c0 * ld;
     // padded columns c0 .. c0+columns+1 hold the block and its two neighbours
-    rectify((columns + 2) * ld, b.x + c0 * ld, b.pos, b.neg, k.sigma);
-    copy_input(b.w, columns, b.input + c0 * b.w, b.in);
-    block_cells<Diagonal>(b.w, columns, b.x + c0 * ld, b.pos, b.neg, b.in, b.next + c0 * ld, k);
+    rectify((columns + 2) * ld, b.x + at, b.pos, b.neg, k.sigma);
+    block_cells<Diagonal, Unit>(b.w, columns, b.x + at, b.pos, b.neg, b.input_pos + at, b.input_neg + at,
+                                b.next + at, k);
   }
 }
 
 [[gnu::target_clones("avx512f", "avx2", "default"), gnu::optimize("fp-contract=off")]] void step_cells(
     const StepBuffers& b, const StepConstants& k) {
+  const bool unit = k.B == 1.0 && k.D == 1.0 && k.beta == 1.0;
   if (k.w_diag != 0.0) {
-    sweep<true>(b, k);
+    unit ? sweep<true, true>(b, k) : sweep<true, false>(b, k);
   } else {
-    sweep<false>(b, k);
+    unit ? sweep<false, true>(b, k) : sweep<false, false>(b, k);
   }
 }
 
@@ -117,8 +121,8 @@ ShuntingGrid::ShuntingGrid(int width, int height, const ShuntingParams& params)
   input_ = Eigen::ArrayXXd::Zero(width, height);
   pos_ = x_;
   neg_ = x_;
-  // step()'s block scratch for the input: padded like x_, its border stays 0
-  se_ = Eigen::ArrayXXd::Zero(width + 2, block_columns(width, height) + 2);
+  input_pos_ = x_;
+  input_neg_ = x_;
 }
 
 // out = w_orth * (4 orthogonal neighbours of p) + w_diag * (4 diagonal ones),
@@ -142,8 +146,15 @@ void ShuntingGrid::total_inputs(Eigen::ArrayXXd& s_e, Eigen::ArrayXXd& s_i) cons
 }
 
 void ShuntingGrid::step(double dt) {
+  if (input_changed_) {
+    // the same operations as total_inputs(); the padding stays 0
+    input_pos_.block(1, 1, width_, height_) = input_.max(0.0);
+    input_neg_.block(1, 1, width_, height_) = (-input_).max(0.0);
+    input_changed_ = false;
+  }
   // The border of next_ stays zero: only interior cells are written.
-  step_cells(StepBuffers{x_.data(), input_.data(), pos_.data(), neg_.data(), se_.data(), next_.data(), width_, height_},
+  step_cells(StepBuffers{x_.data(), input_pos_.data(), input_neg_.data(), pos_.data(), neg_.data(), next_.data(),
+                         width_, height_},
              StepConstants{params_.A, params_.B, params_.D, params_.beta, params_.sigma, w_orth_, w_diag_, dt});
   x_.swap(next_);
 }
@@ -172,6 +183,7 @@ void ShuntingGrid::shift(int dx, int dy) {
   }
   x_.swap(next_);
   input_.setZero();
+  input_changed_ = true;
 }
 
 }  // namespace shoal::agent

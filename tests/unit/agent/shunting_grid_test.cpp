@@ -166,6 +166,45 @@ TEST(ShuntingStep, GivenSmallDt_WhenOneStepIsTaken_ThenTheChangeFollowsTheDeriva
   EXPECT_GT(f.abs().maxCoeff(), 1.0);  // the comparison is not trivially 0 = 0
 }
 
+// step() rectifies the input once and keeps it until the input changes, so a
+// change between steps (set_input, clear_input, shift) must reach the next step.
+// Paper parameters (B = D = beta = 1) and others take different code paths.
+class ShuntingInputChange : public ::testing::TestWithParam<double> {};
+
+TEST_P(ShuntingInputChange, GivenSteppedGrid_WhenTheInputChanges_ThenTheNextStepUsesTheNewInput) {
+  std::mt19937_64 rng(19);
+  ShuntingParams p = paper_params();
+  p.beta = GetParam();
+  ShuntingGrid g(11, 7, p);
+  random_inputs(g, rng, 0.1, 0.2);
+  random_activity(g, rng);
+  g.integrate(0.02, 3);
+  const double dt = 0.02;
+  const auto expect_update_of_eq6 = [&](const char* after) {
+    const Eigen::ArrayXXd x0 = g.activity_array();
+    const auto in = reference_inputs(g);
+    g.step(dt);
+    for (int ix = 0; ix < g.width(); ++ix)
+      for (int iy = 0; iy < g.height(); ++iy) {
+        const double se = in.s_e(ix, iy), si = in.s_i(ix, iy);
+        const double want = (x0(ix, iy) + dt * (p.B * se - p.D * si)) / (1.0 + dt * (p.A + se + si));
+        ASSERT_NEAR(g.activity(ix, iy), want, 1e-14) << after << ", cell " << ix << "," << iy;
+      }
+  };
+  // when / then
+  g.set_input(5, 3, kE);
+  g.set_input(0, 0, -kE);
+  expect_update_of_eq6("set_input");
+  g.clear_input();
+  expect_update_of_eq6("clear_input");
+  random_inputs(g, rng, 0.3, 0.3);
+  expect_update_of_eq6("new inputs");
+  g.shift(1, -1);
+  expect_update_of_eq6("shift");
+}
+
+INSTANTIATE_TEST_SUITE_P(UnitAndOtherBeta, ShuntingInputChange, ::testing::Values(1.0, 0.6));
+
 TEST(ShuntingStep, GivenIntegrate_WhenCalledWithN_ThenItEqualsNSingleSteps) {
   std::mt19937_64 rng(3);
   ShuntingGrid a(8, 8, paper_params());

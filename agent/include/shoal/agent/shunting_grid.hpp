@@ -43,8 +43,14 @@ class ShuntingGrid {
   double activity(int ix, int iy) const { return x_(ix + 1, iy + 1); }
   void set_activity(int ix, int iy, double v) { x_(ix + 1, iy + 1) = v; }
   double input(int ix, int iy) const { return input_(ix, iy); }
-  void set_input(int ix, int iy, double v) { input_(ix, iy) = v; }
-  void clear_input() { input_.setZero(); }
+  void set_input(int ix, int iy, double v) {
+    input_(ix, iy) = v;
+    input_changed_ = true;
+  }
+  void clear_input() {
+    input_.setZero();
+    input_changed_ = true;
+  }
   void reset() { x_.setZero(); }
 
   /// Activity as a width x height array (ix, iy), without the padding.
@@ -79,8 +85,12 @@ class ShuntingGrid {
   Eigen::ArrayXXd x_;      ///< (width+2) x (height+2), zero border
   Eigen::ArrayXXd next_;   ///< double buffer, same shape
   Eigen::ArrayXXd input_;  ///< width x height external input I
+  // [I]+ and [I]- padded like x_: the input is held over the `iterations`
+  // steps of a control step, so it is rectified once, not in every step.
+  Eigen::ArrayXXd input_pos_, input_neg_;
+  bool input_changed_ = true;
   // scratch, allocated once
-  mutable Eigen::ArrayXXd pos_, neg_, se_, si_;
+  mutable Eigen::ArrayXXd pos_, neg_;
 };
 
 /// Lateral weight of eq. (7) for neurons at distance d.
