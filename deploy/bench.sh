@@ -143,6 +143,13 @@ bench_binn() {
     row binn "binn_${size}_scalar_updates_per_s" "$s" "updates/s" "" null "scalar reference loop"
     row binn "binn_${size}_vs_scalar" "$r" "x" ">= 5" "$(ge "$r" 5)" "same binary, bit-identical results"
   done
+  # The kernel divides once per neuron: division alone bounds its rate and its gain over scalar.
+  k=$(jq -r '.benchmarks[] | select(.name == "BM_DivisionVector/70") | .items_per_second' "$out/binn.json")
+  s=$(jq -r '.benchmarks[] | select(.name == "BM_DivisionScalar/70") | .items_per_second' "$out/binn.json")
+  [[ -n $k && -n $s ]] || { fail "binn: no division result"; return; }
+  row binn binn_division_vector_per_s "$k" "divisions/s" "" null "division alone, kernel's vector width: the kernel's ceiling"
+  row binn binn_division_scalar_per_s "$s" "divisions/s" "" null "division alone, scalar"
+  row binn binn_division_vector_vs_scalar "$(calc "$k / $s")" "x" "" null "what vectors gain on the division"
 }
 
 # --- in-process runner -------------------------------------------------------------------

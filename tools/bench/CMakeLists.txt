@@ -13,8 +13,14 @@ target_link_libraries(shoal_bench_scalar_shunting PUBLIC shoal::agent)
 set_source_files_properties(scalar_shunting.cpp PROPERTIES COMPILE_OPTIONS "-fno-tree-vectorize;-fno-tree-slp-vectorize")
 shoal_warnings(shoal_bench_scalar_shunting)
 
+# The division ceiling: divide_vector uses the kernel's clones, divide_scalar none.
+add_library(shoal_bench_division_floor STATIC division_floor.cpp)
+target_include_directories(shoal_bench_division_floor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+shoal_warnings(shoal_bench_division_floor)
+
 add_executable(shoal-bench-binn binn_kernel_bench.cpp)
-target_link_libraries(shoal-bench-binn PRIVATE shoal_bench_scalar_shunting shoal::agent benchmark::benchmark)
+target_link_libraries(shoal-bench-binn PRIVATE shoal_bench_scalar_shunting shoal_bench_division_floor shoal::agent
+                                               benchmark::benchmark)
 shoal_warnings(shoal-bench-binn)
 
 if(SHOAL_BUILD_DDS)

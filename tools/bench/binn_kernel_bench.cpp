@@ -2,15 +2,19 @@
 // (ShuntingGrid::step) against the plain scalar reference loop, for the
 // 70 x 70 arena map and the 17 x 17 local map, in double. Before measuring it
 // checks that both give bit-identical activity, so the ratio compares the
-// same computation.
+// same computation. BM_Division* time the kernel's one division per neuron
+// alone (vector and scalar): the ceiling it puts on both.
 //   shoal-bench-binn [--benchmark_format=json] [--benchmark_min_time=0.5]
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
+#include "division_floor.hpp"
 #include "scalar_shunting.hpp"
 #include "shoal/agent/shunting_grid.hpp"
 
@@ -89,7 +93,27 @@ void BM_Updates(benchmark::State& state) {
 void BM_Kernel(benchmark::State& state) { BM_Updates<ShuntingGrid>(state); }
 void BM_ScalarReference(benchmark::State& state) { BM_Updates<ScalarShunting>(state); }
 
+// Divisions of a 70 x 70 map's worth of (numerator, denominator) pairs with
+// the kernel's magnitudes: numerators in [-1, 1], denominators in [1, 2].
+template <void (*Divide)(std::size_t, const double*, const double*, double*)>
+void BM_Division(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0) * state.range(0));
+  std::vector<double> num(n), den(n), out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    num[i] = std::sin(static_cast<double>(i));
+    den[i] = 1.5 + 0.5 * std::cos(static_cast<double>(i));
+  }
+  for (auto _ : state) {
+    for (int i = 0; i < kIterations; ++i) Divide(n, num.data(), den.data(), out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kIterations * static_cast<std::int64_t>(n));
+}
+
 BENCHMARK(BM_Kernel)->Arg(70)->Arg(17);
+BENCHMARK(BM_Division<shoal::bench::divide_vector>)->Name("BM_DivisionVector")->Arg(70);
+BENCHMARK(BM_Division<shoal::bench::divide_scalar>)->Name("BM_DivisionScalar")->Arg(70);
 BENCHMARK(BM_ScalarReference)->Arg(70)->Arg(17);
 
 }  // namespace
