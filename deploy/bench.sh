@@ -6,6 +6,10 @@
 #       [--qos FILE]   (default deploy/qos/shoal.xml: shoal and the harness both load it)
 #       [--transport T] (udp, default = SHM + UDP, shm; both get it; udp as launch-local.sh, and
 #                       UDPv4 only with the Discovery Server above 48 agents)
+#       [--profile]    (lockstep: record each run with `perf record -a` and report the CPU
+#                       milliseconds per step of its world, agents and observer over its stepping
+#                       phase, shoal beside the harness, into the table and lockstep/profile.md;
+#                       needs perf and root; the profiler's own cost is in the steps/s of that run)
 #
 #   binn      shoal-bench-binn: BINN neuron updates/s, 70x70 and 17x17 maps, vs the scalar loop
 #   sim       shoal-sim robot-steps/s at N = 13, 100, 1000 (and 4096), grid vs brute-force sensing
@@ -28,7 +32,7 @@ source "$here/../tests/integration/lib.sh"
 usage() { sed -n '2,/^[^#]/{/^#/p}' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die_usage() { echo "bench: $*" >&2; usage >&2; exit 2; }
 
-qos=$SHOAL_SOURCE/deploy/qos/shoal.xml transport=udp quick=0 out="" sections="binn sim study lockstep realtime" ns="" rt_seconds="" rt_ns=""
+qos=$SHOAL_SOURCE/deploy/qos/shoal.xml transport=udp quick=0 out="" sections="binn sim study lockstep realtime" ns="" rt_seconds="" rt_ns="" profile=0
 while (($#)); do
   case $1 in
     -h|--help) usage; exit 0 ;;
@@ -41,6 +45,7 @@ while (($#)); do
     --ns) ns=${2:?--ns needs numbers}; shift ;;
     --realtime-seconds) rt_seconds=${2:?}; shift ;;
     --realtime-ns) rt_ns=${2:?}; shift ;;
+    --profile) profile=1 ;;
     *) die_usage "unknown argument $1" ;;
   esac
   shift
@@ -50,6 +55,7 @@ for s in $sections; do
 done
 for n in $ns $rt_ns; do [[ $n =~ ^[1-9][0-9]*$ ]] || die_usage "N must be a positive integer, not '$n'"; done
 [[ -z $rt_seconds || $rt_seconds =~ ^[1-9][0-9]*$ ]] || die_usage "--realtime-seconds must be a positive integer"
+((profile == 0)) || command -v perf > /dev/null || die_usage "--profile needs perf (Debian linux-perf)"
 for b in shoal-bench-binn shoal-sim shoal-study shoal-world shoal-agent shoal-observer shoal-dds-harness \
          shoal-bench-sizes; do
   [[ -x $SHOAL_BIN/$b ]] || die_usage "$SHOAL_BIN/$b not found (build with all tools, or give --bin)"
@@ -225,9 +231,59 @@ steps_for() {  # N -> lock-step steps of a run
   case $1 in 13|32) echo 1000 ;; 64) echo 500 ;; 128) echo 300 ;; *) echo 200 ;; esac
 }
 
+# profile_start DATA: starts recording the whole machine into DATA, with wall-clock time stamps
+# so that profile_rows can keep the samples of the stepping phase only, and returns once perf
+# records (its workload has begun). profile_stop ends it. Sets profile_pid.
+profile_start() {
+  local data=$1
+  rm -f "$data.recording" "$data.done"
+  perf record -q -a -k CLOCK_REALTIME -F "$profile_freq" -o "$data" -- bash -c \
+    "touch '$data.recording'; for ((i = 0; i < 72000; i++)); do [[ -f '$data.done' ]] && exit 0; sleep 0.05; done" \
+    > "$data.log" 2>&1 &
+  profile_pid=$!
+  shoal_track "$profile_pid"
+  echo "$profile_pid perf-record" >> "$out/pids"
+  local deadline=$((SECONDS + 20))
+  until [[ -f $data.recording ]]; do
+    shoal_alive "$profile_pid" && ((SECONDS < deadline)) || { fail "perf record did not start (see $data.log)"; return 1; }
+    sleep 0.02
+  done
+}
+profile_stop() {
+  touch "$1.done"
+  wait "$profile_pid"
+}
+profile_freq=999
+
+# profile_rows WHO N DATA PIDFILE FROM_EPOCH SECONDS STEPS: table rows of CPU ms per step by
+# role over [FROM, FROM + SECONDS], and the agents' and world's shared objects into profile.md.
+profile_rows() {
+  local who=$1 n=$2 data=$3 pidfile=$4 from=$5 wall=$6 steps=$7 json r
+  [[ -s $data ]] || { fail "profile $who N=$n: no recording"; return; }
+  json=$(python3 "$SHOAL_SOURCE/tools/bench/profile_classes.py" --data "$data" --pids "$pidfile" \
+    --freq "$profile_freq" --from "$from" --seconds "$wall" --steps "$steps") || { fail "profile $who N=$n failed"; return; }
+  for r in world agents observer; do
+    row profile "profile_${n}_${who}_${r}_cpu_ms_per_step" "$(jq ".$r" <<< "$json")" "ms/step" "" null \
+      "perf record -a over the $steps steps"
+  done
+  row profile "profile_${n}_${who}_idle_cpu_ms_per_step" "$(jq '.idle' <<< "$json")" "ms/step" "" null \
+    "idle CPU; other processes: $(jq -r '.other * 1000 | round / 1000' <<< "$json") ms/step"
+  {
+    echo "### $who, N = $n ($steps steps in $(jq -r '.seconds * 1000 | round / 1000' <<< "$json") s, $(jq .samples <<< "$json") samples)"
+    echo
+    jq -r '"CPU ms per step: " + ([("world", "agents", "observer", "discovery", "other", "idle") as $r | "\($r) \(.[$r] * 1000 | round / 1000)"] | join(", "))' <<< "$json"
+    echo
+    echo "agents' samples by shared object: $(jq -r '[.agent_dsos[] | "\(.[0]) \(.[1] * 100 | round)%"] | join(", ")' <<< "$json")"
+    echo
+    echo "world's samples by shared object: $(jq -r '[.world_dsos[] | "\(.[0]) \(.[1] * 100 | round)%"] | join(", ")' <<< "$json")"
+    echo
+  } >> "$out/lockstep/profile.md"
+}
+
 shoal_lockstep() {  # N DIR SCENARIO -> sets s_rate s_steps s_start s_pss
   local n=$1 dir=$2 scenario=$3 lpid pss_file=$2.pss
   s_rate="" s_steps="" s_start="" s_pss=""
+  ((profile)) && { profile_start "$dir.perf" || return 1; }
   "$here/launch-local.sh" "$scenario" --out "$dir" --domain "$domain" --log-level warn \
     --qos "$qos" --transport "$transport" --start-timeout 180 --step-timeout 10 > "$dir.log" 2>&1 &
   lpid=$!
@@ -240,6 +296,7 @@ shoal_lockstep() {  # N DIR SCENARIO -> sets s_rate s_steps s_start s_pss
   wait "$lpid"
   local rc=$?
   wait "$wpid"
+  ((profile)) && profile_stop "$dir.perf"
   cat "$dir/logs/pids" >> "$out/pids"
   if ((rc != 0)) || [[ ! -f $dir/world.json ]]; then
     fail "shoal lock-step N=$n failed (exit $rc, see $dir.log)"
@@ -253,6 +310,9 @@ shoal_lockstep() {  # N DIR SCENARIO -> sets s_rate s_steps s_start s_pss
   wait=$(jq .start_wait_s "$dir/world.json")
   s_start=$(calc "$world - $launch + $wait")
   s_pss=$(cat "$pss_file")
+  ((profile)) && profile_rows shoal "$n" "$dir.perf" "$dir/logs/pids" "$(jq .stepping_began_epoch_s "$dir/world.json")" \
+    "$(jq .run_wall_s "$dir/world.json")" "$s_steps"
+  return 0
 }
 
 harness_lockstep() {  # N STEPS DIR VIEW CMD STATE -> sets h_rate h_start h_pss
@@ -261,6 +321,7 @@ harness_lockstep() {  # N STEPS DIR VIEW CMD STATE -> sets h_rate h_start h_pss
   mkdir -p "$dir"
   local qos=$qos ds=0 next_id=0 ids_on=0 pids=() pid
   ((n > 48)) && ds=1  # what launch-local.sh does
+  ((profile)) && { profile_start "$dir.perf" || return 1; }
   local launch
   launch=$(date +%s.%N)
   if ((ds)); then
@@ -302,6 +363,7 @@ harness_lockstep() {  # N STEPS DIR VIEW CMD STATE -> sets h_rate h_start h_pss
   wait "$wpid"
   local rc=$?
   wait "$mpid"
+  ((profile)) && profile_stop "$dir.perf"
   # Agents and observer end on the end marker; give them 10 s, then stop them.
   local deadline=$((SECONDS + 10))
   for pid in "${pids[@]:$ds}"; do
@@ -315,6 +377,9 @@ harness_lockstep() {  # N STEPS DIR VIEW CMD STATE -> sets h_rate h_start h_pss
   h_rate=$(jq .steps_per_s "$dir/world.json")
   h_start=$(calc "$(jq .ready_epoch_s "$dir/world.json") - $launch")
   h_pss=$(cat "$dir/pss")
+  ((profile)) && profile_rows harness "$n" "$dir.perf" "$out/pids" "$(jq .ready_epoch_s "$dir/world.json")" \
+    "$(jq .run_wall_s "$dir/world.json")" "$(jq .steps "$dir/world.json")"
+  return 0
 }
 
 bench_lockstep() {

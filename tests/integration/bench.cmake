@@ -3,3 +3,7 @@
 if(TARGET shoal-dds-harness AND TARGET shoal-bench-binn AND TARGET shoal-bench-sizes AND TARGET shoal-study)
   shoal_shell_test(bench_quick bench/quick.sh LABELS bench TIMEOUT 180)
 endif()
+# --profile: CPU ms per step by role from `perf record -a` (needs perf and root).
+if(TARGET shoal-dds-harness AND TARGET shoal-bench-sizes)
+  shoal_shell_test(bench_profile bench/profile.sh LABELS bench TIMEOUT 180)
+endif()

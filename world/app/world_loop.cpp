@@ -213,6 +213,8 @@ LoopResult run_world(world::World& world, WorldBus& bus, AgentInbox& inbox, cons
     info.params_sha256 = result.params_sha256;
     bus.publish_run_info(info);
     const auto begin = Clock::now();
+    result.stepping_began_epoch_s =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     if (options.realtime) {
       realtime(world, bus, inbox, options, result);
     } else {

@@ -37,6 +37,7 @@ struct LoopResult {
   std::int64_t rejoins = 0;           ///< lost robots whose agent answered again
   double start_wait_s = 0.0;     ///< wall time of the start barrier
   double run_wall_s = 0.0;       ///< wall time from step 0 to the last state
+  double stepping_began_epoch_s = 0.0;  ///< system clock at step 0, to cut profiles to the steps
 };
 
 /// Runs the start barrier, the steps and the end markers (not the linger).

@@ -23,6 +23,7 @@ void write_world_report(const std::filesystem::path& dir, const LoopResult& r, c
   j["time_s"] = r.time_s;
   j["start_wait_s"] = r.start_wait_s;
   j["run_wall_s"] = r.run_wall_s;
+  j["stepping_began_epoch_s"] = r.stepping_began_epoch_s;
   j["steps_per_s"] = r.run_wall_s > 0 ? static_cast<double>(r.steps) / r.run_wall_s : 0.0;
   j["stale_commands"] = r.stale_commands;
   j["missing_commands"] = r.missing_commands;
