@@ -26,6 +26,31 @@ Eigen::Vector2d towards(const NeuralMap& map, std::optional<Cell> command, const
   return gain * d / n;
 }
 
+/// Sets I at (x, y), or, when it lies beyond the map, at the map cell on the
+/// way to it from the robot: a place the robot remembers is still a direction.
+void set_point_or_towards(NeuralMap& map, const Pose& self, double x, double y, double value) {
+  if (map.cell_at(x, y)) {
+    map.set_point_input(x, y, value);
+    return;
+  }
+  const Eigen::Vector2d from(self.x, self.y), to(x, y);
+  const Eigen::Vector2d lo = map.position(Cell{0, 0});
+  const Eigen::Vector2d hi = map.position(Cell{map.grid().width() - 1, map.grid().height() - 1});
+  double t = 1.0;
+  for (int k = 0; k < 2; ++k) {
+    const double d = to[k] - from[k];
+    if (d > 0.0 && to[k] > hi[k]) t = std::min(t, (hi[k] - from[k]) / d);
+    if (d < 0.0 && to[k] < lo[k]) t = std::min(t, (lo[k] - from[k]) / d);
+  }
+  const Eigen::Vector2d p = from + std::max(t, 0.0) * (to - from);
+  if (const auto c = map.cell_at(p.x(), p.y())) {
+    map.set_point_input(p.x(), p.y(), value);
+  } else {  // rounding at the border: the nearest neuron inside
+    const Eigen::Vector2d q = p.cwiseMax(lo).cwiseMin(hi);
+    map.set_point_input(q.x(), q.y(), value);
+  }
+}
+
 }  // namespace
 
 double average_neighbour_distance(std::vector<double> distances, int k) {
@@ -74,7 +99,15 @@ Command BinnController::step(const SensorView& view) {
   last_seen_modes_ = std::move(seen_modes);
 
   mode_ = next_mode(mode_, in);
+  const std::int32_t index_before = hierarchy_;
   hierarchy_ = hierarchy_index(mode_, view.robots, hierarchy_);
+  if (params_.remember_target && params_.search_when_cut_off && mode_ == Mode::Follow) {
+    update_search(view, index_before);
+  } else {
+    searching_ = false;
+    // a memory from before an Escape spell is no place to search later
+    if (params_.search_when_cut_off && mode_ != Mode::Follow) last_target_.reset();
+  }
 
   Eigen::Vector2d force = Eigen::Vector2d::Zero();
   steering_ = Steering::None;
@@ -146,6 +179,26 @@ void BinnController::prepare_local_maps(const SensorView& view) {
   }
 }
 
+void BinnController::update_search(const SensorView& view, std::int32_t index_before) {
+  const bool memory_ahead =
+      last_target_ && (*last_target_ - Eigen::Vector2d(view.self.x, view.self.y)).norm() > params_.forces.desired_distance;
+  if (!memory_ahead || index_before < 1) {
+    searching_ = false;
+    return;
+  }
+  if (searching_ && lower_index_count(view.robots, search_index_) > 0) {
+    searching_ = false;  // sees a robot as near the Escape robot as the one it lost
+  } else if (hierarchy_ > index_before) {
+    // No robot with a lower index is in sight any more: it lost whom it followed.
+    if (!searching_) search_index_ = index_before;
+    searching_ = true;
+    // Only robots with a higher index in sight: they are no nearer the Escape
+    // robot (they got their index from it or from each other), so they are no
+    // reason to count up; it keeps its index while it searches.
+    if (hierarchy_ > index_before + 1) hierarchy_ = index_before;
+  }
+}
+
 Eigen::Vector2d BinnController::follow_force(const SensorView& view) {
   prepare_local_maps(view);
   steering_ = Steering::Local;
@@ -153,25 +206,38 @@ Eigen::Vector2d BinnController::follow_force(const SensorView& view) {
   NeuralMap& rep = *repulsion_map_;
   const double E = params_.binn.E, Rd = params_.forces.desired_distance;
 
-  const auto targets = attraction_targets(view.robots, hierarchy_, view.self.x, view.self.y);
-  stamp_robot_obstacles(att, view, &targets);
-  for (const auto& t : targets) att.set_point_input(t.x, t.y, E);  // eq. (10)
+  std::vector<SensedRobot> targets = attraction_targets(view.robots, hierarchy_, view.self.x, view.self.y);
   // A robot that loses sight of every robot it follows heads for where it
-  // last saw one (its own memory, as the Escape robot remembers threats).
+  // last saw one (its own memory, as the Escape robot remembers threats). A
+  // searching robot (update_search) does so even while it sees others.
   bool heading_for_memory = false;
-  if (!targets.empty()) {
+  const Eigen::Vector2d self_p(view.self.x, view.self.y);
+  if (searching_) {
+    if (!last_target_ || (*last_target_ - self_p).norm() <= Rd) {
+      searching_ = false;  // got where it last saw whom it followed: follows whom it sees
+      last_target_.reset();
+    } else {
+      targets.clear();
+      heading_for_memory = true;
+    }
+  }
+  if (heading_for_memory) {
+    // keeps the memory: the robots it sees now are no nearer the Escape robot
+  } else if (!targets.empty()) {
     const auto closest = std::min_element(targets.begin(), targets.end(), [&](const auto& a, const auto& b) {
       return distance(a, view.self) < distance(b, view.self);
     });
     last_target_ = Eigen::Vector2d(closest->x, closest->y);
   } else if (params_.remember_target && last_target_) {
-    if ((*last_target_ - Eigen::Vector2d(view.self.x, view.self.y)).norm() <= params_.binn.cell_size) {
+    if ((*last_target_ - self_p).norm() <= params_.binn.cell_size) {
       last_target_.reset();  // got there and nobody is in sight: lost
     } else {
-      att.set_point_input(last_target_->x(), last_target_->y(), E);
       heading_for_memory = true;
     }
   }
+  stamp_robot_obstacles(att, view, &targets);
+  for (const auto& t : targets) att.set_point_input(t.x, t.y, E);  // eq. (10)
+  if (heading_for_memory) set_point_or_towards(att, view.self, last_target_->x(), last_target_->y(), E);
   int close = 0;
   std::vector<double> distances;
   distances.reserve(view.robots.size());

@@ -217,6 +217,91 @@ TEST_F(LostFollower, GivenTheRobotItFollowedIsGone_WhenMemoryIsOff_ThenItStandsS
   EXPECT_EQ(c.step(SensorViewBuilder().step(1).at(30.5, 30.5).build()).speed, 0.0);
 }
 
+TEST_F(LostFollower, GivenTheRememberedPlaceIsBeyondItsLocalMap_WhenItSeesNobody_ThenItStillHeadsThatWay) {
+  BinnController c = make();
+  ASSERT_EQ(c.step(SensorViewBuilder().step(0).at(30.5, 30.5).robot(9, 38.0, 30.5, Mode::Escape, 1).build()).mode,
+            Mode::Follow);
+  // 9.5 m east of the remembered place: outside the 17 x 17 cell map
+  const Command cmd = c.step(SensorViewBuilder().step(1).at(28.5, 30.5).build());
+  EXPECT_GT(cmd.speed, 0.0);
+  EXPECT_GT(alignment(cmd.heading, 1.0, 0.0), 0.7);
+}
+
+// ---------------------------------------------------------------------------
+// A follower cut off from the robots it followed (search_when_cut_off).
+
+class CutOffFollower : public BinnControllerTest {
+ protected:
+  /// A Follow robot at (30.5, 30.5) with index 3: it follows robot 9 (index
+  /// 2) 6 m east and sees robot 6 (index 3, a peer) and robot 7 (index 4, one
+  /// that follows it) to the west.
+  BinnController following(bool search) {
+    params_.search_when_cut_off = search;
+    BinnController c = make();
+    const Command cmd = c.step(SensorViewBuilder()
+                                   .step(0)
+                                   .at(30.5, 30.5)
+                                   .robot(9, 36.5, 30.5, Mode::Follow, 2)
+                                   .robot(6, 26.5, 33.5, Mode::Follow, 3)
+                                   .robot(7, 26.5, 28.5, Mode::Follow, 4)
+                                   .build());
+    EXPECT_EQ(cmd.hierarchy, 3);
+    return c;
+  }
+};
+
+TEST_F(CutOffFollower, GivenOnlyRobotsWithAHigherIndexInSight_WhenItSearches_ThenItKeepsItsIndexAndHeadsWhereItLastSawItsOwn) {
+  BinnController c = following(true);
+  const Command cmd =
+      c.step(SensorViewBuilder().step(1).at(30.5, 30.5).robot(7, 26.5, 28.5, Mode::Follow, 4).build());
+  EXPECT_EQ(cmd.hierarchy, 3);
+  EXPECT_GT(cmd.speed, 0.0);
+  EXPECT_GT(alignment(cmd.heading, 1.0, 0.0), 0.7);
+}
+
+TEST_F(CutOffFollower, GivenOnlyRobotsWithAHigherIndexInSight_WhenSearchIsOff_ThenItCountsUpAndFollowsThem) {
+  BinnController c = following(false);
+  const Command cmd =
+      c.step(SensorViewBuilder().step(1).at(30.5, 30.5).robot(7, 26.5, 28.5, Mode::Follow, 4).build());
+  EXPECT_EQ(cmd.hierarchy, 5);  // the paper's rule: lowest index seen plus one
+  EXPECT_GT(alignment(cmd.heading, 26.5 - 30.5, 28.5 - 30.5), 0.7);
+}
+
+TEST_F(CutOffFollower, GivenAPeerInSight_WhenItSearches_ThenItsIndexRisesByOneButItHeadsWhereItLastSawItsOwn) {
+  BinnController c = following(true);
+  const Command cmd =
+      c.step(SensorViewBuilder().step(1).at(30.5, 30.5).robot(6, 26.5, 33.5, Mode::Follow, 3).build());
+  EXPECT_EQ(cmd.hierarchy, 4);
+  EXPECT_GT(alignment(cmd.heading, 1.0, 0.0), 0.7);
+}
+
+TEST_F(CutOffFollower, GivenItSearches_WhenItSeesALowerIndexAgain_ThenItFollowsThatRobot) {
+  BinnController c = following(true);
+  ASSERT_EQ(c.step(SensorViewBuilder().step(1).at(30.5, 30.5).robot(7, 26.5, 28.5, Mode::Follow, 4).build()).hierarchy,
+            3);
+  Command cmd;
+  for (int step = 2; step < 6; ++step) {  // a few steps: the old landscape fades, eq. (6)
+    cmd = c.step(SensorViewBuilder()
+                     .step(step)
+                     .at(30.5, 30.5)
+                     .robot(7, 26.5, 28.5, Mode::Follow, 4)
+                     .robot(5, 30.5, 36.5, Mode::Follow, 2)
+                     .build());
+  }
+  EXPECT_EQ(cmd.hierarchy, 3);
+  EXPECT_GT(alignment(cmd.heading, 0.0, 1.0), 0.7);  // towards robot 5, not the remembered place
+}
+
+TEST_F(CutOffFollower, GivenItSearches_WhenItComesWithinRdOfTheRememberedPlace_ThenItFollowsWhomItSeesAgain) {
+  BinnController c = following(true);
+  ASSERT_EQ(c.step(SensorViewBuilder().step(1).at(30.5, 30.5).robot(7, 26.5, 28.5, Mode::Follow, 4).build()).hierarchy,
+            3);
+  // 2 m from where robot 9 was, robot 7 (index 4) 2 m behind: the search is over
+  const Command cmd =
+      c.step(SensorViewBuilder().step(2).at(34.5, 30.5).robot(7, 32.5, 30.5, Mode::Follow, 4).build());
+  EXPECT_EQ(cmd.hierarchy, 5);
+}
+
 // ---------------------------------------------------------------------------
 // Range limits of the repulsive forces.
 

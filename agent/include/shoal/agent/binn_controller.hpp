@@ -43,6 +43,10 @@ class BinnController final : public Controller {
   Eigen::Vector2d escape_force(const SensorView& view);
   /// eq. (24): F_RS of a Follow robot (also updates alpha by Algorithm 1).
   Eigen::Vector2d follow_force(const SensorView& view);
+  /// search_when_cut_off: a Follow robot whose index would rise lost every
+  /// robot with a lower index it saw; it searches where it last saw one, and
+  /// holds its index when only robots with a higher index are in sight.
+  void update_search(const SensorView& view, std::int32_t index_before);
   /// Repulsion from neighbours nearer than R_d (Align robots with AlignBehaviour::Separate).
   Eigen::Vector2d separation_force(const SensorView& view);
   void prepare_local_maps(const SensorView& view);
@@ -63,6 +67,8 @@ class BinnController final : public Controller {
   ThreatAppearance appearance_;
   std::map<std::uint32_t, Mode> last_seen_modes_;  ///< what each tracked neighbour showed last step
   std::optional<Eigen::Vector2d> last_target_;     ///< where the robot last saw one it follows [m]
+  bool searching_ = false;                         ///< cut off: heads for last_target_ (search_when_cut_off)
+  std::int32_t search_index_ = kNoHierarchy;       ///< its index when the search began
   std::optional<NeuralMap> arena_map_;             ///< Escape robot's map (lazily created)
   std::optional<NeuralMap> attraction_map_;        ///< Follow robot's local maps
   std::optional<NeuralMap> repulsion_map_;
