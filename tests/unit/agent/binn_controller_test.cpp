@@ -267,12 +267,27 @@ TEST_F(CutOffFollower, GivenOnlyRobotsWithAHigherIndexInSight_WhenSearchIsOff_Th
   EXPECT_GT(alignment(cmd.heading, 26.5 - 30.5, 28.5 - 30.5), 0.7);
 }
 
-TEST_F(CutOffFollower, GivenAPeerInSight_WhenItSearches_ThenItsIndexRisesByOneButItHeadsWhereItLastSawItsOwn) {
+TEST_F(CutOffFollower, GivenAPeerOfItsIndexInSight_WhenItsLeaderIsGone_ThenItIsNotCutOffAndFollowsThePeer) {
+  // A rise by one: it still sees a robot as near the Escape robot as itself,
+  // which is how a swarm stretches out (the paper's rule, no search).
   BinnController c = following(true);
   const Command cmd =
       c.step(SensorViewBuilder().step(1).at(30.5, 30.5).robot(6, 26.5, 33.5, Mode::Follow, 3).build());
   EXPECT_EQ(cmd.hierarchy, 4);
-  EXPECT_GT(alignment(cmd.heading, 1.0, 0.0), 0.7);
+  EXPECT_GT(alignment(cmd.heading, 26.5 - 30.5, 33.5 - 30.5), 0.7);
+}
+
+TEST_F(CutOffFollower, GivenItsLeaderStillInSight_WhenTheLeadersIndexRises_ThenItFollowsItAndCountsFromIt) {
+  // e.g. the robot it followed handed the escape over and now follows others
+  BinnController c = following(true);
+  const Command cmd = c.step(SensorViewBuilder()
+                                 .step(1)
+                                 .at(30.5, 30.5)
+                                 .robot(9, 36.5, 30.5, Mode::Follow, 5)
+                                 .robot(7, 26.5, 28.5, Mode::Follow, 6)
+                                 .build());
+  EXPECT_EQ(cmd.hierarchy, 6);
+  EXPECT_GT(alignment(cmd.heading, 1.0, 0.0), 0.7);  // still towards robot 9
 }
 
 TEST_F(CutOffFollower, GivenItSearches_WhenItSeesALowerIndexAgain_ThenItFollowsThatRobot) {

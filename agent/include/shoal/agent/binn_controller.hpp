@@ -47,6 +47,8 @@ class BinnController final : public Controller {
   /// robot with a lower index it saw; it searches where it last saw one, and
   /// holds its index when only robots with a higher index are in sight.
   void update_search(const SensorView& view, std::int32_t index_before);
+  /// Whether the robot it last followed (by the id sensing tells apart) is in view.
+  bool sees_last_followed(const SensorView& view) const;
   /// Repulsion from neighbours nearer than R_d (Align robots with AlignBehaviour::Separate).
   Eigen::Vector2d separation_force(const SensorView& view);
   void prepare_local_maps(const SensorView& view);
@@ -67,6 +69,7 @@ class BinnController final : public Controller {
   ThreatAppearance appearance_;
   std::map<std::uint32_t, Mode> last_seen_modes_;  ///< what each tracked neighbour showed last step
   std::optional<Eigen::Vector2d> last_target_;     ///< where the robot last saw one it follows [m]
+  std::optional<std::uint32_t> last_followed_id_;  ///< which robot that was
   bool searching_ = false;                         ///< cut off: heads for last_target_ (search_when_cut_off)
   std::int32_t search_index_ = kNoHierarchy;       ///< its index when the search began
   std::optional<NeuralMap> arena_map_;             ///< Escape robot's map (lazily created)
