@@ -22,6 +22,10 @@ namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 constexpr auto kHelloPeriod = std::chrono::milliseconds(200);
+// A secure agent with no authenticated world this long after joining joins again, at most
+// this often. The secure start barrier of 13 agents takes 5-6 s on an idle 2-core machine.
+constexpr auto kWorldMissingRejoinAfter = std::chrono::seconds(15);
+constexpr int kMaxWorldMissingRejoins = 3;
 constexpr auto kAckWait = std::chrono::seconds(5);
 
 }  // namespace
@@ -60,7 +64,16 @@ void AgentNode::leave() {
 }
 
 void AgentNode::rejoin_if_handshake_stalled() {
-  if (!participant_->handshake_stalled_with(topics::kWorldParticipant)) return;
+  // Fast DDS 2.9.1 can stall a secure handshake, or leave a new participant
+  // without the world for good; a new participant (new GUID) starts afresh.
+  // The second case is retried a few times only: a slow start on a loaded
+  // machine looks the same, and every new participant adds handshakes.
+  const bool stalled = participant_->handshake_stalled_with(topics::kWorldParticipant);
+  const bool missing =
+      !stalled && rejoins_ < kMaxWorldMissingRejoins &&
+      participant_->secure_peer_missing_after(topics::kWorldParticipant, kWorldMissingRejoinAfter);
+  if (!stalled && !missing) return;
+  if (missing) ++rejoins_;
   spdlog::warn("joining again as a new participant");
   leave();
   join();

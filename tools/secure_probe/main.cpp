@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   std::string stop_when = "never";
   double linger_s = 0.5;
   double retry_after_s = 0.0;
+  int max_participants = 0;
   std::string log_level = "warn";
 
   app.add_option("--domain", opt.domain, "DDS domain id")->check(CLI::Range(0, 232));
@@ -95,9 +96,12 @@ int main(int argc, char** argv) {
   app.add_option("--linger", linger_s, "seconds to go on writing once the --stop-when condition holds")
       ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
   app.add_option("--retry-after", retry_after_s,
-                 "with --stop-when: replace the participant by a new one when the condition does not hold "
-                 "after this many seconds (0: never)")
+                 "with --stop-when: add a new participant (the earlier ones stay) when the condition does not "
+                 "hold after this many seconds (0: never)")
       ->check(CLI::Range(0.0, 600.0))->capture_default_str();
+  app.add_option("--max-participants", max_participants,
+                 "with --retry-after: stop adding participants after this many (0: no limit)")
+      ->check(CLI::Range(0, 10000))->capture_default_str();
   app.add_flag("--diagnose-only", diagnose_only, "only check the security files (no DDS), print findings as JSON");
   app.add_flag("--print-properties", print_properties, "print the Fast DDS security properties and exit");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off")
@@ -125,6 +129,7 @@ int main(int argc, char** argv) {
   opt.write_period = std::chrono::milliseconds(write_period_ms);
   opt.linger = std::chrono::milliseconds(static_cast<long>(linger_s * 1000.0));
   opt.retry_after = std::chrono::milliseconds(static_cast<long>(retry_after_s * 1000.0));
+  opt.max_participants = max_participants;
   opt.stop_when = stop_when == "matched"    ? shoal::probe::StopWhen::matched
                   : stop_when == "received" ? shoal::probe::StopWhen::received
                                             : shoal::probe::StopWhen::never;

@@ -407,8 +407,9 @@ ProbeReport ProbeRun::run() {
     ++report.attempts;
     auto& session = *sessions_->all.emplace_back(std::make_unique<Session>(options_, stop_));
     if (!session.start(report)) break;  // refused: a new participant would be refused too
-    const auto until = retry ? std::min(end, Clock::now() + options_.retry_after) : end;
-    if (session.exercise(until) || stop_ || Clock::now() >= end || !retry) break;
+    const bool last = !retry || (options_.max_participants > 0 && report.attempts >= options_.max_participants);
+    const auto until = last ? end : std::min(end, Clock::now() + options_.retry_after);
+    if (session.exercise(until) || stop_ || Clock::now() >= end || last) break;
     // Fast DDS 2.9.1 can leave one pair of secure participants unauthenticated for good when many
     // start together (a discovery data race fixed upstream in 2.10+, eProsima/Fast-DDS#4188). A
     // new participant has a new GUID and handshakes afresh. The old one is kept, not deleted:

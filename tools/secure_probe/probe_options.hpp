@@ -36,6 +36,9 @@ struct ProbeOptions {
   /// When > 0 and stop_when is not never: a participant for which the stop condition does not hold
   /// after this long is replaced by a new one (fresh GUID, fresh handshakes).
   std::chrono::milliseconds retry_after{0};
+  /// With retry_after: at most this many participants (0: no limit). Each one handshakes with
+  /// every secure participant of the run, so an unbounded number slows everybody's start.
+  int max_participants = 0;
 };
 
 }  // namespace shoal::probe

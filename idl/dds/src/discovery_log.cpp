@@ -78,4 +78,12 @@ std::optional<DiscoveryLog::Clock::duration> DiscoveryLog::unauthenticated_for(s
   return longest;
 }
 
+bool DiscoveryLog::authenticated(std::string_view name) const {
+  std::lock_guard lock(mutex_);
+  for (const auto& [prefix, peer] : peers_) {
+    if (peer.name == name && peer.authenticated) return true;
+  }
+  return false;
+}
+
 }  // namespace shoal::dds

@@ -37,6 +37,7 @@ Participant::Participant(const ParticipantOptions& options)
   // Mask none: data callbacks stay with each entity's own listener; discovery
   // callbacks reach a participant listener regardless of the mask.
   auto* listener = options.listener ? options.listener : &discovery_;
+  logs_discovery_ = listener == &discovery_;
   participant_ = factory->create_participant(options.domain_id, qos, listener, fdds::StatusMask::none());
   if (!participant_) {
     std::string why = "cannot create DDS participant " + options.name + " on domain " +
@@ -64,6 +65,15 @@ bool Participant::handshake_stalled_with(std::string_view peer_name) const {
   if (!waited || *waited < kStall) return false;
   spdlog::warn("the secure handshake with {} stalled for {:.1f} s", peer_name,
                std::chrono::duration<double>(*waited).count());
+  return true;
+}
+
+bool Participant::secure_peer_missing_after(std::string_view peer_name,
+                                            std::chrono::steady_clock::duration wait) const {
+  if (!secure_ || !logs_discovery_ || std::chrono::steady_clock::now() - created_ < wait) return false;
+  if (discovery_.authenticated(peer_name)) return false;
+  spdlog::warn("no authenticated {} {:.1f} s after joining", peer_name,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - created_).count());
   return true;
 }
 

@@ -42,9 +42,10 @@ stop_pid() {
 }
 
 cleanup() {
-  local pid
+  local rc=$? pid
   for pid in "${BG_PIDS[@]}"; do stop_pid "$pid"; done
-  if [[ ${KEEP_WORK:-0} == 1 ]]; then
+  # A failed test keeps its logs: secure start-up failures are rare and need them.
+  if [[ ${KEEP_WORK:-0} == 1 ]] || ((rc != 0)); then
     echo "work directory kept: $WORK" >&2
   else
     rm -rf "$WORK"
@@ -129,6 +130,13 @@ launch() {
   echo "$t1 - $t0" | bc -l >"$WORK/$name.wall_s"
   if ((rc != 0)); then
     tail -n 30 "$WORK/$name.launch.log" >&2
+    # the processes that logged an error or died, with their last lines (at most 3 of them)
+    local log shown=0
+    for log in $(grep -l -iE 'terminate called|abort|\[error\]|\[critical\]' "$WORK/$name"/logs/*.log 2>/dev/null); do
+      ((shown++ < 3)) || break
+      echo "--- $log (last 20 lines)" >&2
+      tail -n 20 "$log" >&2
+    done
     fail "run $name (launch-local.sh $*) exited $rc; logs in $WORK/$name/logs"
   fi
 }

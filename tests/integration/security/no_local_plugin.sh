@@ -17,15 +17,19 @@ attack=$(unique_marker ATTACK)
 launch plain "$scenario"
 
 # Attacker and control wait for the world; they are stopped (SIGTERM -> report) after the run.
+# The attacker adds a fresh participant every 2 s, at most 4 (each one handshakes with every
+# secure participant: without a bound they slowed the secure start past its timeout on a loaded
+# machine); the last one stays until the end of the run.
 probe_bg "$WORK/attacker.json" --secure "$creds" --identity agent_2 --no-access-control --name shoal-agent-2 \
   --read shoal/agent/1/sensor --write shoal/agent/1/cmd --payload "$attack" --marker "" --duration 600 \
-  --write-period 5 --stop-when received --retry-after 2
+  --write-period 5 --stop-when received --retry-after 2 --max-participants 4
 attacker_pid=$PROBE_PID
 probe_bg "$WORK/control.json" --secure "$creds" --identity agent_1 --name control-agent-1 \
   --read shoal/agent/1/sensor --marker "" --duration 600 --stop-when received --retry-after 3 --linger 600
 control_pid=$PROBE_PID
 sleep 0.5
-launch secure "$scenario" --secure "$creds"
+# The start barrier of a secure run is 5-6 s on an idle 2-core machine; allow for a loaded one.
+launch secure "$scenario" --secure "$creds" --start-timeout 90
 stop_pid "$attacker_pid"
 stop_pid "$control_pid"
 
@@ -33,7 +37,8 @@ expect "$WORK/control.json" '.readers[0].samples_received > 0' \
   "control: agent 1's credentials received agent 1's views from the secure world during the run"
 expect "$WORK/attacker.json" '.participant.created and .participant.access_control == false' \
   "attacker: agent 2's credentials, local access-control plugin off"
-expect "$WORK/attacker.json" '.attempts >= 2' "attacker kept trying with fresh participants during the run"
+expect "$WORK/attacker.json" '.attempts >= 2 and .attempts <= 4' \
+  "attacker kept trying with fresh participants during the run, at most 4 (--max-participants)"
 expect "$WORK/attacker.json" '.readers[0].created and .writers[0].created' \
   "attacker: reader on agent 1's sensor and writer on agent 1's cmd created locally"
 expect "$WORK/attacker.json" '.readers[0].matched_max == 0 and .readers[0].samples_received == 0' \

@@ -30,6 +30,8 @@ class DiscoveryLog : public eprosima::fastdds::dds::DomainParticipantListener {
   /// authenticated (the longest, if several); nullopt when none waits.
   /// Meaningful only with DDS-Security on.
   std::optional<Clock::duration> unauthenticated_for(std::string_view name) const;
+  /// Whether a present peer named `name` is discovered and authenticated.
+  bool authenticated(std::string_view name) const;
 
  private:
   struct Peer {

@@ -3,6 +3,7 @@
 // from the QoS profiles. Owns every entity it creates and deletes them all in
 // its destructor, so listeners given to it must outlive it.
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -77,12 +78,19 @@ class Participant {
   /// completes it; only a new participant (new GUID) gets a new handshake.
   /// Always false without security or with a custom listener.
   bool handshake_stalled_with(std::string_view peer_name) const;
+  /// With DDS-Security: true when no authenticated peer named `peer_name`
+  /// has appeared within `wait` of this participant's creation. Fast DDS
+  /// 2.9.1 can also leave a new participant without ever discovering a peer.
+  /// Always false without security or with a custom listener.
+  bool secure_peer_missing_after(std::string_view peer_name, std::chrono::steady_clock::duration wait) const;
 
  private:
   eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
 
   std::string name_;
   bool secure_ = false;
+  bool logs_discovery_ = false;  ///< discovery_ is the listener (not a custom one)
+  std::chrono::steady_clock::time_point created_ = std::chrono::steady_clock::now();
   DiscoveryLog discovery_;  ///< before participant_: outlives it
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
