@@ -121,17 +121,21 @@ obstacles:
 EOF
 }
 
-# Mean PSS [kB] of the live processes among PIDS whose command line matches PATTERN.
+# Mean PSS [kB] of the live processes among PIDS whose command line matches PATTERN. One awk
+# process per call and bash builtins otherwise: at N = 256 a fork per PID every 2 s (tr, grep,
+# awk) took about 15 % of the machine during the lock-step runs (bench.sh --profile showed it).
 mean_pss_kb() {
-  local pattern=$1 pid total=0 count=0 kb
+  local pattern=$1 pid cmd arg files=()
   shift
   for pid in "$@"; do
-    tr '\0' ' ' 2> /dev/null < "/proc/$pid/cmdline" | grep -q -- "$pattern" || continue
-    kb=$(awk '/^Pss:/ {print $2}' "/proc/$pid/smaps_rollup" 2> /dev/null) || continue
-    [[ -n $kb ]] || continue
-    total=$((total + kb)) count=$((count + 1))
+    [[ -r /proc/$pid/smaps_rollup ]] || continue
+    cmd="" arg=""
+    { IFS= read -r -d '' cmd && IFS= read -r -d '' arg; } < "/proc/$pid/cmdline" 2> /dev/null
+    [[ "$cmd ${arg:-}" == *"$pattern"* ]] || continue
+    files+=("/proc/$pid/smaps_rollup")
   done
-  ((count)) && echo $((total / count))
+  ((${#files[@]})) || return 0
+  awk '/^Pss:/ {total += $2; count++} END {if (count) print int(total / count)}' "${files[@]}" 2> /dev/null
 }
 
 # --- BINN kernel ---------------------------------------------------------------------------
