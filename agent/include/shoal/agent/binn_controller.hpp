@@ -43,9 +43,9 @@ class BinnController final : public Controller {
   Eigen::Vector2d escape_force(const SensorView& view);
   /// eq. (24): F_RS of a Follow robot (also updates alpha by Algorithm 1).
   Eigen::Vector2d follow_force(const SensorView& view);
-  /// search_when_cut_off: a Follow robot whose index would rise lost every
-  /// robot with a lower index it saw; it searches where it last saw one, and
-  /// holds its index when only robots with a higher index are in sight.
+  /// search_when_cut_off: a Follow robot that sees only robots with a higher
+  /// index than its own and no longer the one it followed is cut off; it
+  /// keeps its index and searches where it last saw that robot.
   void update_search(const SensorView& view, std::int32_t index_before);
   /// Whether the robot it last followed (by the id sensing tells apart) is in view.
   bool sees_last_followed(const SensorView& view) const;

@@ -55,10 +55,11 @@ struct AgentParams {
   /// A Follow robot that loses sight of every robot it follows heads for
   /// where it last saw one, until it sees one again or gets there (open).
   bool remember_target = true;
-  /// With remember_target: a Follow robot that loses every robot with a lower
-  /// index it saw (its index would rise) heads for where it last saw the one it
-  /// followed until it is within R_d of that place or sees a lower index again,
-  /// and meanwhile takes no higher index from robots with a higher one (open).
+  /// With remember_target: a Follow robot that sees no robot with an index as
+  /// low as its own (its index would rise by two or more) and no longer sees
+  /// the one it followed is cut off: it keeps its index and heads for where it
+  /// last saw that robot until it is within R_d of the place or sees a robot
+  /// with a lower index (open).
   bool search_when_cut_off = true;
   double threat_memory_merge = 1.0;  ///< sensed threats nearer than this to a remembered one are the same [m] (open)
   NovakParams novak;          ///< baseline "novak" (baseline_params.hpp)
