@@ -8,6 +8,8 @@
 #include <numbers>
 #include <set>
 
+#include "shoal/observer/markup_escape.hpp"
+
 namespace shoal::observer {
 
 namespace {
@@ -36,28 +38,6 @@ void append(std::string& out, const char* format, ...) {
   va_end(args);
   big.pop_back();
   out += big;
-}
-
-std::string xml_escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        // Control characters are not allowed in XML 1.0 text.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') {
-          out += ' ';
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out;
 }
 
 /// Folds x into [lo, hi] as a ball bouncing between two walls would.
@@ -161,12 +141,12 @@ class FigureWriter {
            "viewBox=\"0 0 %.0f %.0f\" font-family=\"DejaVu Sans, Arial, sans-serif\">\n",
            width, height, width, height);
     append(out, "<rect x=\"0\" y=\"0\" width=\"%.0f\" height=\"%.0f\" fill=\"#ffffff\"/>\n", width, height);
-    append(out, "<title>%s</title>\n", xml_escape(title()).c_str());
+    append(out, "<title>%s</title>\n", escape_markup(title(), MarkupEscape::StrictXml).c_str());
     append(out, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"16\" font-weight=\"bold\">%s</text>\n", kMargin,
-           kMargin + 18.0, xml_escape(title()).c_str());
+           kMargin + 18.0, escape_markup(title(), MarkupEscape::StrictXml).c_str());
     if (!fallback_note_.empty()) {
       append(out, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" fill=\"#555\">%s</text>\n", kMargin,
-             kMargin + 34.0, xml_escape(fallback_note_).c_str());
+             kMargin + 34.0, escape_markup(fallback_note_, MarkupEscape::StrictXml).c_str());
     }
     for (std::size_t p = 0; p < panels.size(); ++p) {
       const int row = static_cast<int>(p) / per_row;
@@ -283,7 +263,8 @@ class FigureWriter {
     if (panel.label.empty() && panel.has_state) caption += " (end of run)";
     if (!panel.has_state) caption += " (no steps recorded)";
     append(out, "<text class=\"caption\" x=\"%.2f\" y=\"%.2f\" font-size=\"13\" text-anchor=\"middle\">%s</text>\n",
-           (f.left + right) / 2.0, bottom + kAxisBottom + 16.0, xml_escape(caption).c_str());
+           (f.left + right) / 2.0, bottom + kAxisBottom + 16.0,
+           escape_markup(caption, MarkupEscape::StrictXml).c_str());
     out += "</g>\n";
   }
 
@@ -433,7 +414,7 @@ class FigureWriter {
       const bool near_right = cx > f.px(arena_w_) - 90.0;
       append(out, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"11\" fill=\"%s\" text-anchor=\"%s\">%s</text></g>\n",
              near_right ? cx - s - 3.0 : cx + s + 3.0, cy - s, kThreatColour.data(), near_right ? "end" : "start",
-             xml_escape(label).c_str());
+             escape_markup(label, MarkupEscape::StrictXml).c_str());
     }
     out += "</g>\n";
   }

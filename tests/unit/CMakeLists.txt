@@ -41,6 +41,7 @@ shoal_unit_test(shoal_world_tests
 
 shoal_unit_test(shoal_observer_tests
   SOURCES
+    observer/markup_escape_test.cpp
     observer/metrics_test.cpp
     observer/run_writer_test.cpp
   LIBS shoal::observer nlohmann_json::nlohmann_json)
