@@ -330,7 +330,8 @@ harness_lockstep() {  # N STEPS DIR VIEW CMD STATE -> sets h_rate h_start h_pss
   launch=$(date +%s.%N)
   if ((ds)); then
     local port=$((7000 + domain))
-    "$here/hosts/make-profile.sh" server "$dir/qos-discovery-server.xml" --server "127.0.0.1:$port" --base "$qos" > /dev/null || return 1
+    "$here/hosts/make-profile.sh" server "$dir/qos-discovery-server.xml" --server "127.0.0.1:$port" --base "$qos" \
+      > /dev/null || { ((profile)) && profile_stop "$dir.perf"; return 1; }
     qos=$dir/qos-discovery-server.xml
     (exec -a shoal-discovery-server fast-discovery-server -i 0 -l 127.0.0.1 -p "$port") > "$dir/discovery-server.log" 2>&1 &
     spawned $! discovery-server

@@ -7,18 +7,13 @@
 # shoal-agent binary; and no process it started is still running.
 set -uo pipefail
 source "$SHOAL_SOURCE/tests/integration/lib.sh"
+source "$SHOAL_SOURCE/tests/integration/bench/bench_lib.sh"
 shoal_require_bins shoal-world shoal-agent shoal-observer shoal-dds-harness shoal-bench-sizes
 command -v perf > /dev/null || shoal_fail "perf is not installed (deploy/install-deps.sh installs linux-perf)"
 tmp=$(mktemp -d)
 trap 'rc=$?; shoal_stop_tracked 5; rm -rf "$tmp"; exit $rc' EXIT
 
-"$SHOAL_SOURCE/deploy/bench.sh" --quick --profile --sections lockstep --ns 13 --bin "$SHOAL_BIN" \
-  --out "$tmp/bench" > "$tmp/stdout" 2> "$tmp/stderr" &
-bench_pid=$!
-shoal_track "$bench_pid"
-wait "$bench_pid"
-rc=$?
-((rc == 0)) || { tail -30 "$tmp/stderr" >&2; shoal_fail "bench.sh --quick --profile exited $rc"; }
+run_bench "$tmp/bench" --quick --profile --sections lockstep --ns 13
 
 out=$tmp/bench
 [[ -s $out/lockstep/profile.md ]] || shoal_fail "no lockstep/profile.md"
@@ -59,9 +54,5 @@ done
 grep -q "agents' samples by shared object: .*shoal-agent" "$out/lockstep/profile.md" \
   || shoal_fail "shoal's agents' samples do not name shoal-agent: $(cat "$out/lockstep/profile.md")"
 
-left=""
-while read -r pid name; do
-  [[ $pid =~ ^[0-9]+$ ]] && shoal_alive "$pid" && left+=" $pid($name)"
-done < "$out/pids"
-[[ -z $left ]] || shoal_fail "still running after bench.sh:$left"
+assert_bench_left_nothing "$out"
 shoal_pass "bench.sh --profile: CPU per step by role for shoal and the harness, accounting closes"

@@ -5,21 +5,17 @@
 # SVG plot of both lock-step series, and no process it started is still running.
 set -uo pipefail
 source "$SHOAL_SOURCE/tests/integration/lib.sh"
+source "$SHOAL_SOURCE/tests/integration/bench/bench_lib.sh"
 shoal_require_bins shoal-bench-binn shoal-sim shoal-study shoal-world shoal-agent shoal-observer \
   shoal-dds-harness shoal-bench-sizes
 tmp=$(mktemp -d)
 trap 'rc=$?; shoal_stop_tracked 5; rm -rf "$tmp"; exit $rc' EXIT
 
-"$SHOAL_SOURCE/deploy/bench.sh" --quick --bin "$SHOAL_BIN" --out "$tmp/bench" > "$tmp/stdout" 2> "$tmp/stderr" &
-bench_pid=$!
-shoal_track "$bench_pid"
-wait "$bench_pid"
-rc=$?
-((rc == 0)) || { tail -30 "$tmp/stderr" >&2; shoal_fail "bench.sh --quick exited $rc"; }
+run_bench "$tmp/bench" --quick
 
 out=$tmp/bench
 for f in bench.json bench.md steps_vs_n.svg pids; do [[ -s $out/$f ]] || shoal_fail "no $f"; done
-grep -q '^| section | figure | value | unit | target | met | note |$' "$tmp/stdout" || shoal_fail "no table on stdout"
+grep -q '^| section | figure | value | unit | target | met | note |$' "$tmp/bench.stdout" || shoal_fail "no table on stdout"
 
 jq -e '.schema == "shoal.bench/1" and .quick == true and (.rows | length) > 0' "$out/bench.json" > /dev/null \
   || shoal_fail "bench.json is not a shoal.bench/1 quick report with rows"
@@ -46,9 +42,5 @@ lines = root.findall("{http://www.w3.org/2000/svg}polyline")
 sys.exit(0 if root.tag.endswith("svg") and len(lines) == 2 else 1)
 PY
 
-left=""
-while read -r pid name; do
-  [[ $pid =~ ^[0-9]+$ ]] && shoal_alive "$pid" && left+=" $pid($name)"
-done < "$out/pids"
-[[ -z $left ]] || shoal_fail "still running after bench.sh:$left"
+assert_bench_left_nothing "$out"
 shoal_pass "bench.sh --quick: $rows figures, table, JSON and SVG well-formed, nothing left running"
