@@ -43,7 +43,7 @@ void set_point_or_towards(NeuralMap& map, const Pose& self, double x, double y, 
     if (d < 0.0 && to[k] < lo[k]) t = std::min(t, (lo[k] - from[k]) / d);
   }
   const Eigen::Vector2d p = from + std::max(t, 0.0) * (to - from);
-  if (const auto c = map.cell_at(p.x(), p.y())) {
+  if (map.cell_at(p.x(), p.y())) {
     map.set_point_input(p.x(), p.y(), value);
   } else {  // rounding at the border: the nearest neuron inside
     const Eigen::Vector2d q = p.cwiseMax(lo).cwiseMin(hi);
