@@ -283,7 +283,10 @@ Eigen::Vector2d BinnController::follow_force(const SensorView& view) {
   Eigen::Vector2d force = Eigen::Vector2d::Zero();
   const int lower = heading_for_memory ? 1 : lower_index_count(view.robots, hierarchy_);
   if (lower > 0 && (!targets.empty() || heading_for_memory)) {
-    force += alpha_A_ * lower * towards(att, attraction_command(att.grid(), *here), view.self, params_.forces.C_A);
+    // (full_memory_pull: alpha_A falls while a follower is within R_d, which
+    // would leave a searching robot pushed along by its own followers)
+    const double weight = heading_for_memory && params_.full_memory_pull ? 1.0 : alpha_A_;
+    force += weight * lower * towards(att, attraction_command(att.grid(), *here), view.self, params_.forces.C_A);
   }
   if (close > 0) {
     force += (1.0 - alpha_A_) * close *

@@ -317,6 +317,30 @@ TEST_F(CutOffFollower, GivenItSearches_WhenItComesWithinRdOfTheRememberedPlace_T
   EXPECT_EQ(cmd.hierarchy, 5);
 }
 
+class CutOffFollowerPull : public CutOffFollower, public ::testing::WithParamInterface<bool> {};
+
+TEST_P(CutOffFollowerPull, GivenItSearchesWithAFollowerWithinRd_WhenAlphaHasFallen_ThenOnlyTheFullPullKeepsItOnItsWay) {
+  params_.full_memory_pull = GetParam();
+  BinnController c = following(true);
+  Command cmd;
+  // robot 7 (index 4) 2 m north, within R_d: Algorithm 1 lowers alpha_A by U
+  // each step, from 0.5 to 0 in five
+  for (int step = 1; step <= 8; ++step) {
+    cmd = c.step(SensorViewBuilder().step(step).at(30.5, 30.5).robot(7, 30.5, 32.5, Mode::Follow, 4).build());
+  }
+  ASSERT_EQ(cmd.hierarchy, 3);  // it searches
+  ASSERT_DOUBLE_EQ(cmd.alpha_attraction, 0.0);
+  // the repulsion command is one of the 8 neurons around it, south or diagonal
+  if (GetParam()) {
+    EXPECT_GT(alignment(cmd.heading, 1.0, 0.0), 0.9);  // C_A east to the remembered place, plus C_R away from 7
+  } else {
+    EXPECT_GE(alignment(cmd.heading, 0.0, -1.0), 0.7);  // alpha_A * C_A = 0: pushed away by its follower only
+    EXPECT_LT(alignment(cmd.heading, 1.0, 0.0), 0.75);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(FullPullOnAndOff, CutOffFollowerPull, ::testing::Bool());
+
 // ---------------------------------------------------------------------------
 // Range limits of the repulsive forces.
 

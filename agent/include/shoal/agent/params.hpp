@@ -61,6 +61,11 @@ struct AgentParams {
   /// last saw that robot until it is within R_d of the place or sees a robot
   /// with a lower index (open).
   bool search_when_cut_off = true;
+  /// With remember_target: the pull toward a remembered place is C_A at full
+  /// weight, not alpha_A * C_A. Algorithm 1 weighs attraction to neighbours
+  /// against repulsion from them; a remembered place is no neighbour, and a
+  /// follower close behind would otherwise cancel the pull (open).
+  bool full_memory_pull = true;
   double threat_memory_merge = 1.0;  ///< sensed threats nearer than this to a remembered one are the same [m] (open)
   NovakParams novak;          ///< baseline "novak" (baseline_params.hpp)
   BerlingerParams berlinger;  ///< baseline "berlinger" (baseline_params.hpp)
