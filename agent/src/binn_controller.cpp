@@ -106,10 +106,7 @@ Command BinnController::step(const SensorView& view) {
   } else {
     searching_ = false;
     // a memory from before an Escape spell is no place to search later
-    if (params_.search_when_cut_off && mode_ != Mode::Follow) {
-      last_target_.reset();
-      last_followed_id_.reset();
-    }
+    if (params_.search_when_cut_off && mode_ != Mode::Follow) last_target_.reset();
   }
 
   Eigen::Vector2d force = Eigen::Vector2d::Zero();
@@ -167,7 +164,10 @@ Eigen::Vector2d BinnController::escape_force(const SensorView& view) {
   if (!(d > 0.0 && d <= params_.forces.safe_distance)) return Eigen::Vector2d::Zero();  // eq. (16)
   const auto here = map.cell_at(view.self.x, view.self.y);
   if (!here) return Eigen::Vector2d::Zero();
-  return towards(map, repulsion_command(map.grid(), *here), view.self, params_.forces.C_R);
+  if (escape_cell_ && !(*escape_cell_ == *here)) escape_came_from_ = escape_cell_;
+  escape_cell_ = here;
+  const auto came_from = params_.escape_no_return ? escape_came_from_ : std::nullopt;
+  return towards(map, repulsion_command(map.grid(), *here, came_from), view.self, params_.forces.C_R);
 }
 
 void BinnController::prepare_local_maps(const SensorView& view) {
@@ -182,11 +182,6 @@ void BinnController::prepare_local_maps(const SensorView& view) {
   }
 }
 
-bool BinnController::sees_last_followed(const SensorView& view) const {
-  return last_followed_id_ && std::any_of(view.robots.begin(), view.robots.end(),
-                                          [&](const SensedRobot& r) { return r.id == *last_followed_id_; });
-}
-
 void BinnController::update_search(const SensorView& view, std::int32_t index_before) {
   const bool memory_ahead =
       last_target_ && (*last_target_ - Eigen::Vector2d(view.self.x, view.self.y)).norm() > params_.forces.desired_distance;
@@ -196,17 +191,16 @@ void BinnController::update_search(const SensorView& view, std::int32_t index_be
   }
   if (searching_ && lower_index_count(view.robots, search_index_) > 0) {
     searching_ = false;  // sees a robot as near the Escape robot as the one it lost
-  } else if (hierarchy_ > index_before + 1 && !sees_last_followed(view)) {
-    // Only robots with a higher index than its own are in sight (a rise by one
-    // means it still sees peers of its index, who still see the way on), and
-    // the one it followed is gone: it is cut off. (If that robot is still in
-    // sight, its own index rose, e.g. it handed the escape over: it follows it.)
+  } else if (hierarchy_ > index_before) {
+    // No robot with an index lower than its own is in sight any more: it lost
+    // whom it followed. Peers of its index may still be in sight, but they are
+    // no nearer the Escape robot than it is; its own memory is a direction.
     if (!searching_) search_index_ = index_before;
     searching_ = true;
-    // Robots with a higher index are no nearer the Escape robot (they got their
-    // index from it or from each other): no reason to count up. It keeps its
-    // index while it searches, so its own followers keep following it.
-    hierarchy_ = index_before;
+    // Only robots with a higher index in sight (a rise by two or more): they
+    // got their index from it or from each other, so they are no reason to
+    // count up. It keeps its index, so its own followers keep following it.
+    if (hierarchy_ > index_before + 1) hierarchy_ = index_before;
   }
 }
 
@@ -227,7 +221,6 @@ Eigen::Vector2d BinnController::follow_force(const SensorView& view) {
     if (!last_target_ || (*last_target_ - self_p).norm() <= Rd) {
       searching_ = false;  // got where it last saw whom it followed: follows whom it sees
       last_target_.reset();
-      last_followed_id_.reset();
     } else {
       targets.clear();
       heading_for_memory = true;
@@ -240,11 +233,9 @@ Eigen::Vector2d BinnController::follow_force(const SensorView& view) {
       return distance(a, view.self) < distance(b, view.self);
     });
     last_target_ = Eigen::Vector2d(closest->x, closest->y);
-    last_followed_id_ = closest->id;
   } else if (params_.remember_target && last_target_) {
     if ((*last_target_ - self_p).norm() <= params_.binn.cell_size) {
       last_target_.reset();  // got there and nobody is in sight: lost
-      last_followed_id_.reset();
     } else {
       heading_for_memory = true;
     }

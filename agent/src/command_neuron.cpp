@@ -8,12 +8,13 @@ namespace {
 constexpr std::array<Cell, 8> kNeighbours{{{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}}};
 
 template <typename Better>
-std::optional<Cell> best_neighbour(const ShuntingGrid& grid, Cell c, Better better) {
+std::optional<Cell> best_neighbour(const ShuntingGrid& grid, Cell c, Better better, std::optional<Cell> skip = {}) {
   std::optional<Cell> best;
   double best_x = 0.0;
   for (const Cell& d : kNeighbours) {
     const Cell n{c.ix + d.ix, c.iy + d.iy};
     if (!grid.contains(n.ix, n.iy)) continue;
+    if (skip && n == *skip) continue;
     if (grid.input(n.ix, n.iy) < 0.0) continue;  // an obstacle neuron is never a next position
     const double x = grid.activity(n.ix, n.iy);
     if (!better(x, best.has_value(), best_x)) continue;
@@ -29,9 +30,12 @@ std::optional<Cell> attraction_command(const ShuntingGrid& grid, Cell current) {
   return best_neighbour(grid, current, [](double x, bool have, double best) { return !have || x > best; });
 }
 
-std::optional<Cell> repulsion_command(const ShuntingGrid& grid, Cell current) {
-  const auto lowest_non_negative = best_neighbour(
-      grid, current, [](double x, bool have, double best) { return x >= 0.0 && (!have || x < best); });
+std::optional<Cell> repulsion_command(const ShuntingGrid& grid, Cell current, std::optional<Cell> came_from) {
+  const auto lowest = [](double x, bool have, double best) { return x >= 0.0 && (!have || x < best); };
+  if (came_from) {
+    if (const auto other = best_neighbour(grid, current, lowest, came_from)) return other;
+  }
+  const auto lowest_non_negative = best_neighbour(grid, current, lowest);
   if (lowest_non_negative) return lowest_non_negative;
   // eq. (14) has no candidate when every neighbour is inhibited (the robot is
   // in the negative ring of obstacles): take the least inhibited free one, the

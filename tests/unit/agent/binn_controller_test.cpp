@@ -267,27 +267,41 @@ TEST_F(CutOffFollower, GivenOnlyRobotsWithAHigherIndexInSight_WhenSearchIsOff_Th
   EXPECT_GT(alignment(cmd.heading, 26.5 - 30.5, 28.5 - 30.5), 0.7);
 }
 
-TEST_F(CutOffFollower, GivenAPeerOfItsIndexInSight_WhenItsLeaderIsGone_ThenItIsNotCutOffAndFollowsThePeer) {
-  // A rise by one: it still sees a robot as near the Escape robot as itself,
-  // which is how a swarm stretches out (the paper's rule, no search).
+TEST_F(CutOffFollower, GivenAPeerOfItsIndexInSight_WhenItsLeaderIsGone_ThenItTakesThePeersIndexPlusOneAndSearches) {
+  // The peer is no nearer the Escape robot than it is: the paper's rule gives
+  // it the peer's index + 1, its memory gives the direction.
   BinnController c = following(true);
+  const Command cmd =
+      c.step(SensorViewBuilder().step(1).at(30.5, 30.5).robot(6, 26.5, 33.5, Mode::Follow, 3).build());
+  EXPECT_EQ(cmd.hierarchy, 4);
+  EXPECT_GT(alignment(cmd.heading, 1.0, 0.0), 0.7);  // east, where robot 9 was, not west to the peer
+}
+
+TEST_F(CutOffFollower, GivenAPeerOfItsIndexInSight_WhenSearchIsOff_ThenItFollowsThePeer) {
+  BinnController c = following(false);
   const Command cmd =
       c.step(SensorViewBuilder().step(1).at(30.5, 30.5).robot(6, 26.5, 33.5, Mode::Follow, 3).build());
   EXPECT_EQ(cmd.hierarchy, 4);
   EXPECT_GT(alignment(cmd.heading, 26.5 - 30.5, 33.5 - 30.5), 0.7);
 }
 
-TEST_F(CutOffFollower, GivenItsLeaderStillInSight_WhenTheLeadersIndexRises_ThenItFollowsItAndCountsFromIt) {
-  // e.g. the robot it followed handed the escape over and now follows others
+TEST_F(CutOffFollower, GivenItsLeadersIndexRoseAboveItsOwn_WhenItSearches_ThenItKeepsItsIndexUntilWithinRdOfThePlace) {
+  // e.g. the robot it followed handed the escape over and now follows others:
+  // no robot in sight is nearer the Escape robot than it is
   BinnController c = following(true);
-  const Command cmd = c.step(SensorViewBuilder()
-                                 .step(1)
-                                 .at(30.5, 30.5)
-                                 .robot(9, 36.5, 30.5, Mode::Follow, 5)
-                                 .robot(7, 26.5, 28.5, Mode::Follow, 6)
-                                 .build());
-  EXPECT_EQ(cmd.hierarchy, 6);
-  EXPECT_GT(alignment(cmd.heading, 1.0, 0.0), 0.7);  // still towards robot 9
+  const auto view = [](int step, double x) {
+    return SensorViewBuilder()
+        .step(step)
+        .at(x, 30.5)
+        .robot(9, 36.5, 30.5, Mode::Follow, 5)
+        .robot(7, x - 4.0, 28.5, Mode::Follow, 6)
+        .build();
+  };
+  Command cmd = c.step(view(1, 30.5));
+  EXPECT_EQ(cmd.hierarchy, 3);
+  EXPECT_GT(alignment(cmd.heading, 1.0, 0.0), 0.7);  // towards where robot 9 had index 2
+  cmd = c.step(view(2, 34.0));                       // 2.5 m from that place: the search is over
+  EXPECT_EQ(cmd.hierarchy, 6);                       // the paper's rule again: 9's index + 1
 }
 
 TEST_F(CutOffFollower, GivenItSearches_WhenItSeesALowerIndexAgain_ThenItFollowsThatRobot) {

@@ -52,6 +52,27 @@ TEST_F(HandSetGrid, GivenEveryFreeNeighbourNegative_WhenRepelling_ThenTheLeastNe
   EXPECT_EQ(repulsion_command(grid_, centre_), (Cell{1, 3}));
 }
 
+TEST_F(HandSetGrid, GivenTheNeuronItCameFromIsTheLowest_WhenRepelling_ThenTheNextLowestIsChosen) {
+  for (int ix = 1; ix <= 3; ++ix)
+    for (int iy = 1; iy <= 3; ++iy) set(ix, iy, 0.5);
+  set(2, 1, 0.1);  // where it came from: eq. (14) alone would send it back
+  set(3, 2, 0.2);
+  set(1, 2, -0.1);
+  EXPECT_EQ(repulsion_command(grid_, centre_), (Cell{2, 1}));
+  EXPECT_EQ(repulsion_command(grid_, centre_, Cell{2, 1}), (Cell{3, 2}));
+}
+
+TEST_F(HandSetGrid, GivenTheNeuronItCameFromIsTheOnlyCandidate_WhenRepelling_ThenItIsStillChosen) {
+  for (int ix = 1; ix <= 3; ++ix)
+    for (int iy = 1; iy <= 3; ++iy) {
+      set(ix, iy, -0.3);
+      if (ix != 2 || iy != 2) grid_.set_input(ix, iy, -70.0);
+    }
+  grid_.set_input(2, 1, 0.0);
+  set(2, 1, 0.1);
+  EXPECT_EQ(repulsion_command(grid_, centre_, Cell{2, 1}), (Cell{2, 1}));
+}
+
 TEST_F(HandSetGrid, GivenEveryNeighbourAnObstacle_WhenRepelling_ThenThereIsNoCommandNeuron) {
   for (int ix = 1; ix <= 3; ++ix)
     for (int iy = 1; iy <= 3; ++iy) {

@@ -43,12 +43,10 @@ class BinnController final : public Controller {
   Eigen::Vector2d escape_force(const SensorView& view);
   /// eq. (24): F_RS of a Follow robot (also updates alpha by Algorithm 1).
   Eigen::Vector2d follow_force(const SensorView& view);
-  /// search_when_cut_off: a Follow robot that sees only robots with a higher
-  /// index than its own and no longer the one it followed is cut off; it
-  /// keeps its index and searches where it last saw that robot.
+  /// search_when_cut_off: a Follow robot that no longer sees a robot with an
+  /// index lower than its own searches where it last saw one; with only
+  /// higher indices in sight it also keeps its index.
   void update_search(const SensorView& view, std::int32_t index_before);
-  /// Whether the robot it last followed (by the id sensing tells apart) is in view.
-  bool sees_last_followed(const SensorView& view) const;
   /// Repulsion from neighbours nearer than R_d (Align robots with AlignBehaviour::Separate).
   Eigen::Vector2d separation_force(const SensorView& view);
   void prepare_local_maps(const SensorView& view);
@@ -69,10 +67,11 @@ class BinnController final : public Controller {
   ThreatAppearance appearance_;
   std::map<std::uint32_t, Mode> last_seen_modes_;  ///< what each tracked neighbour showed last step
   std::optional<Eigen::Vector2d> last_target_;     ///< where the robot last saw one it follows [m]
-  std::optional<std::uint32_t> last_followed_id_;  ///< which robot that was
   bool searching_ = false;                         ///< cut off: heads for last_target_ (search_when_cut_off)
   std::int32_t search_index_ = kNoHierarchy;       ///< its index when the search began
   std::optional<NeuralMap> arena_map_;             ///< Escape robot's map (lazily created)
+  std::optional<Cell> escape_cell_;                ///< the arena-map neuron it is on
+  std::optional<Cell> escape_came_from_;           ///< the one it was on before (escape_no_return)
   std::optional<NeuralMap> attraction_map_;        ///< Follow robot's local maps
   std::optional<NeuralMap> repulsion_map_;
   enum class Steering { None, Arena, Local } steering_ = Steering::None;

@@ -21,7 +21,10 @@ std::optional<Cell> attraction_command(const ShuntingGrid& grid, Cell current);
 /// free neighbour is negative (inside the inhibited ring around obstacles)
 /// eq. (14) has no candidate; then the least negative free neighbour. None
 /// only if every neighbour is an obstacle or off the map.
-std::optional<Cell> repulsion_command(const ShuntingGrid& grid, Cell current);
+/// With came_from (the neuron the robot was on before this one), that neuron
+/// is a candidate only when no other is: two neighbouring neurons that are
+/// each other's lowest would otherwise hold the robot between them for good.
+std::optional<Cell> repulsion_command(const ShuntingGrid& grid, Cell current, std::optional<Cell> came_from = {});
 
 /// sum over the 8 neighbours of [x_l]-, the obstacle term of eq. (25).
 double neighbour_negative_activity(const ShuntingGrid& grid, Cell current);

@@ -55,17 +55,21 @@ struct AgentParams {
   /// A Follow robot that loses sight of every robot it follows heads for
   /// where it last saw one, until it sees one again or gets there (open).
   bool remember_target = true;
-  /// With remember_target: a Follow robot that sees no robot with an index as
-  /// low as its own (its index would rise by two or more) and no longer sees
-  /// the one it followed is cut off: it keeps its index and heads for where it
-  /// last saw that robot until it is within R_d of the place or sees a robot
-  /// with a lower index (open).
+  /// With remember_target: a Follow robot that no longer sees a robot with an
+  /// index lower than its own (its index would rise) is cut off from whom it
+  /// followed: it heads for where it last saw one until it is within R_d of
+  /// the place or sees a robot with an index lower than its own was; with only
+  /// higher indices in sight it also keeps its index (open).
   bool search_when_cut_off = true;
   /// With remember_target: the pull toward a remembered place is C_A at full
   /// weight, not alpha_A * C_A. Algorithm 1 weighs attraction to neighbours
   /// against repulsion from them; a remembered place is no neighbour, and a
   /// follower close behind would otherwise cancel the pull (open).
   bool full_memory_pull = true;
+  /// The Escape robot's command neuron is never the neuron it came from while
+  /// eq. (14) has another candidate: two neighbouring neurons that are each
+  /// other's lowest would hold it between them (open).
+  bool escape_no_return = true;
   double threat_memory_merge = 1.0;  ///< sensed threats nearer than this to a remembered one are the same [m] (open)
   NovakParams novak;          ///< baseline "novak" (baseline_params.hpp)
   BerlingerParams berlinger;  ///< baseline "berlinger" (baseline_params.hpp)
