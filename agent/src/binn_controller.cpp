@@ -15,6 +15,9 @@ ShuntingParams shunting_params(const BinnParams& b) {
   return ShuntingParams{b.A, b.B, b.D, b.mu, b.beta, b.sigma, b.cell_size, b.r0};
 }
 
+// Slower than this a sighted robot is standing (sensing noise, jitter) [m/s].
+constexpr double kMovingSpeed = 0.1;
+
 double distance(const SensedRobot& r, const Pose& p) { return std::hypot(r.x - p.x, r.y - p.y); }
 
 /// C * (P - P_c)/|P - P_c|, the form of eq. (12), (15), (16).
@@ -83,6 +86,7 @@ Command BinnController::step(const SensorView& view) {
   }
 
   ModeInputs in;
+  motion_.observe(view.robots, view.time_s);
   in.senses_threat = !view.threats.empty();
   memory_.observe(view.threats);
   in.senses_new_threat = appearance_.observe(view.self, view.threats);
@@ -233,7 +237,16 @@ Eigen::Vector2d BinnController::follow_force(const SensorView& view) {
       return distance(a, view.self) < distance(b, view.self);
     });
     last_target_ = Eigen::Vector2d(closest->x, closest->y);
+    last_target_velocity_ = motion_.velocity(closest->id).value_or(Eigen::Vector2d::Zero());
+    went_on_ = false;
   } else if (params_.remember_target && last_target_) {
+    if ((*last_target_ - self_p).norm() <= params_.binn.cell_size && params_.go_on_when_lost && !went_on_ &&
+        last_target_velocity_.norm() > kMovingSpeed) {
+      // nobody where it last saw whom it followed: that robot moved on, so
+      // does it, once, one sensing range the way that robot was going
+      *last_target_ += params_.sensing_range * last_target_velocity_.normalized();
+      went_on_ = true;
+    }
     if ((*last_target_ - self_p).norm() <= params_.binn.cell_size) {
       last_target_.reset();  // got there and nobody is in sight: lost
     } else {

@@ -66,6 +66,7 @@ std::vector<Field> fields(AgentParams& p) {
       {"remember_target", &p.remember_target, 0, 0},
       {"search_when_cut_off", &p.search_when_cut_off, 0, 0},
       {"full_memory_pull", &p.full_memory_pull, 0, 0},
+      {"go_on_when_lost", &p.go_on_when_lost, 0, 0},
       {"escape_no_return", &p.escape_no_return, 0, 0},
       {"threat_memory_merge", &p.threat_memory_merge, 0, kInf},
       // baselines (ranges and cross-field rules also in baseline_params.cpp)

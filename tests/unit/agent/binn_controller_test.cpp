@@ -212,6 +212,38 @@ TEST_F(LostFollower, GivenItReachedTheRememberedPlace_WhenNobodyIsThere_ThenItSt
   EXPECT_EQ(c.step(SensorViewBuilder().step(3).at(35.2, 30.5).build()).speed, 0.0);  // the memory is spent
 }
 
+class GoOnWhenLost : public BinnControllerTest, public ::testing::WithParamInterface<bool> {};
+
+TEST_P(GoOnWhenLost, GivenNobodyAtTheRememberedPlace_WhenTheRobotItFollowedWasMoving_ThenItGoesOnThatWayOnce) {
+  params_.go_on_when_lost = GetParam();
+  BinnController c = make();
+  // robot 9 (Escape) seen twice, moving north at 1 m/s, then gone
+  ASSERT_EQ(c.step(SensorViewBuilder().step(0).at(30.5, 30.5).robot(9, 33.5, 30.5, Mode::Escape, 1).build()).mode,
+            Mode::Follow);
+  c.step(SensorViewBuilder().step(1).at(30.5, 30.5).robot(9, 33.5, 30.6, Mode::Escape, 1).build());
+  // at the place it last saw robot 9, nobody in sight
+  const Command there = c.step(SensorViewBuilder().step(2).at(33.5, 30.6).build());
+  if (GetParam()) {
+    EXPECT_GT(there.speed, 0.0);
+    EXPECT_GT(alignment(there.heading, 0.0, 1.0), 0.7);  // north, the way robot 9 was going
+    // R_s = 8 m on, nobody either: now it is lost
+    EXPECT_EQ(c.step(SensorViewBuilder().step(3).at(33.5, 38.6).build()).speed, 0.0);
+    EXPECT_EQ(c.step(SensorViewBuilder().step(4).at(33.5, 38.6).build()).speed, 0.0);
+  } else {
+    EXPECT_EQ(there.speed, 0.0);
+  }
+}
+
+TEST_F(LostFollower, GivenNobodyAtTheRememberedPlace_WhenTheRobotItFollowedStoodStill_ThenItIsLost) {
+  BinnController c = make();
+  ASSERT_EQ(c.step(SensorViewBuilder().step(0).at(30.5, 30.5).robot(9, 33.5, 30.5, Mode::Escape, 1).build()).mode,
+            Mode::Follow);
+  c.step(SensorViewBuilder().step(1).at(30.5, 30.5).robot(9, 33.5, 30.5, Mode::Escape, 1).build());
+  EXPECT_EQ(c.step(SensorViewBuilder().step(2).at(33.5, 30.5).build()).speed, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(OnAndOff, GoOnWhenLost, ::testing::Bool());
+
 TEST_F(LostFollower, GivenTheRobotItFollowedIsGone_WhenMemoryIsOff_ThenItStandsStill) {
   BinnController c = following(false);
   EXPECT_EQ(c.step(SensorViewBuilder().step(1).at(30.5, 30.5).build()).speed, 0.0);

@@ -18,6 +18,7 @@
 
 #include "shoal/agent/adaptive_ratio.hpp"
 #include "shoal/agent/controller.hpp"
+#include "shoal/agent/neighbour_motion.hpp"
 #include "shoal/agent/neural_map.hpp"
 #include "shoal/agent/threat_memory.hpp"
 
@@ -67,6 +68,9 @@ class BinnController final : public Controller {
   ThreatAppearance appearance_;
   std::map<std::uint32_t, Mode> last_seen_modes_;  ///< what each tracked neighbour showed last step
   std::optional<Eigen::Vector2d> last_target_;     ///< where the robot last saw one it follows [m]
+  Eigen::Vector2d last_target_velocity_ = Eigen::Vector2d::Zero();  ///< that robot's velocity then [m/s]
+  bool went_on_ = false;                           ///< go_on_when_lost: moved the memory on once already
+  NeighbourMotion motion_{1.0};                    ///< neighbours' velocities from successive sightings
   bool searching_ = false;                         ///< cut off: heads for last_target_ (search_when_cut_off)
   std::int32_t search_index_ = kNoHierarchy;       ///< its index when the search began
   std::optional<NeuralMap> arena_map_;             ///< Escape robot's map (lazily created)

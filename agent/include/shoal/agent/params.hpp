@@ -66,6 +66,11 @@ struct AgentParams {
   /// against repulsion from them; a remembered place is no neighbour, and a
   /// follower close behind would otherwise cancel the pull (open).
   bool full_memory_pull = true;
+  /// With remember_target: a Follow robot that reaches the remembered place
+  /// and sees nobody to follow goes on once, R_s further, the way the robot it
+  /// followed was moving when it last saw it (its velocity from successive
+  /// sightings), before it counts itself lost (open).
+  bool go_on_when_lost = true;
   /// The Escape robot's command neuron is never the neuron it came from while
   /// eq. (14) has another candidate: two neighbouring neurons that are each
   /// other's lowest would hold it between them (open).
