@@ -906,8 +906,10 @@ void write_paper_report(const fs::path& study_dir, const PaperPlan& plan, const 
       "approach with neurodynamic models\": Table I, Fig. 7, Tables II–III, Figs. 10 and 11b recomputed by `shoal-study paper "
       "--cases {}` from {} runs of the in-process lock-step simulator (deterministic: the same inputs give the same "
       "numbers). Cases are seeds 1–{} of the seeded generator for each family (13 robots, 70 × 70 m arena, R_s = 8 m, "
-      "threat near a corner, obstacles across the way out); the algorithm's defaults were tuned on other seeds "
-      "(1001–1030), never on these. Every case is in `cases/`, every run in `runs/`, one row per run in `runs.csv`, "
+      "threat near a corner, obstacles across the way out). The numeric defaults were chosen on other seeds "
+      "(1001–1030). The follower rules for cut-off robots were designed looking at failed runs among these cases "
+      "too, so these seeds are not untouched for them; the README gives their rates on fresh seeds (3001–3200). "
+      "Every case is in `cases/`, every run in `runs/`, one row per run in `runs.csv`, "
       "every table also as CSV in `tables/`.",
       plan.cases, rows.size(), plan.cases));
   front.bullets({
