@@ -264,7 +264,11 @@ Eigen::Vector2d BinnController::follow_force(const SensorView& view) {
     distances.push_back(d);
     if (d > 0.0 && d <= Rd) {
       ++close;
-      rep.set_point_input(r.x, r.y, E);  // eq. (13)
+      // eq. (13), except that a robot nearer than robot_obstacle_distance is
+      // a body in the way (-E) here too: +E gives a gradient only a cell or
+      // two wide, so in a crowd two robots driven by repulsion alone closed in
+      const bool body = params_.repulsion_bodies && d <= params_.forces.robot_obstacle_distance;
+      rep.set_point_input(r.x, r.y, body ? -E : E);
     }
   }
   for (const auto& t : view.threats) rep.set_point_input(t.x, t.y, E);

@@ -68,6 +68,7 @@ std::vector<Field> fields(AgentParams& p) {
       {"full_memory_pull", &p.full_memory_pull, 0, 0},
       {"go_on_when_lost", &p.go_on_when_lost, 0, 0},
       {"escape_no_return", &p.escape_no_return, 0, 0},
+      {"repulsion_bodies", &p.repulsion_bodies, 0, 0},
       {"threat_memory_merge", &p.threat_memory_merge, 0, kInf},
       // baselines (ranges and cross-field rules also in baseline_params.cpp)
       {"novak.cohesion_gain", &n.cohesion_gain, 0, kInf},

@@ -32,5 +32,6 @@ remember_target: true    # a follower that loses sight of all it follows heads f
 search_when_cut_off: true  # a follower that no longer sees a lower index searches where it last saw one (open)
 full_memory_pull: true     # the pull toward a remembered place is C_A, not alpha_A * C_A (open)
 go_on_when_lost: true      # a follower that finds nobody at the remembered place goes on R_s the way its leader was moving, once (open)
+repulsion_bodies: true     # robots within robot_obstacle_distance are -E on a follower's repulsion map too (open)
 escape_no_return: true     # the Escape robot never steers back to the neuron it came from while another is a candidate (open)
 threat_memory_merge: 1   # [m] (open)

@@ -424,6 +424,36 @@ TEST_F(FollowRepulsion, GivenANeighbourWithinRd_WhenStepped_ThenTheRobotIsPushed
   }
 }
 
+TEST_F(FollowRepulsion, GivenANeighbourNearerThanRobotObstacleDistance_WhenItIsABody_ThenTheRobotIsStillPushedAwayFromIt) {
+  params_.repulsion_bodies = true;
+  for (const double d : {0.8, 1.0, 1.4}) {  // -E instead of +E: its neighbour neurons are inhibited
+    BinnController c = follow_robot_without_target();
+    const Command cmd = with_neighbour_at(c, d, 0.0);
+    EXPECT_GT(cmd.speed, 0.0) << "neighbour at " << d;
+    EXPECT_GT(alignment(cmd.heading, -1.0, 0.0), 0.6) << "neighbour at " << d;
+  }
+}
+
+TEST_F(FollowRepulsion, GivenACrowd_WhenTheNearestIsABodyOrASource_ThenOnlyAsASourceItSendsTheRobotAtAnotherNeighbour) {
+  // one robot 1.1 m east, five 2-2.3 m away on the other sides (all within R_d)
+  const auto crowd = SensorViewBuilder()
+                         .step(1)
+                         .at(30.5, 30.5)
+                         .robot(2, 31.6, 30.5, Mode::Align)
+                         .robot(3, 28.5, 30.5, Mode::Align)
+                         .robot(4, 28.7, 32.3, Mode::Align)
+                         .robot(5, 28.7, 28.7, Mode::Align)
+                         .robot(6, 30.5, 32.6, Mode::Align)
+                         .robot(7, 30.5, 28.4, Mode::Align)
+                         .build();
+  params_.repulsion_bodies = false;  // eq. (13) as written: +E at every neighbour within R_d
+  BinnController source = follow_robot_without_target();
+  EXPECT_GT(alignment(source.step(crowd).heading, -1.0, 0.0), 0.9);  // straight at robot 3, 2 m west
+  params_.repulsion_bodies = true;
+  BinnController body = follow_robot_without_target();
+  EXPECT_LT(alignment(body.step(crowd).heading, -1.0, 0.0), 0.0);  // into the gap north-east
+}
+
 TEST_F(BinnControllerTest, GivenAnEscapeRobotBeyondTheSafeDistance_WhenStepped_ThenFRTIsZeroAndItStops) {
   params_.forces.safe_distance = 5.0;
   BinnController c = make();

@@ -75,6 +75,10 @@ struct AgentParams {
   /// eq. (14) has another candidate: two neighbouring neurons that are each
   /// other's lowest would hold it between them (open).
   bool escape_no_return = true;
+  /// Robots nearer than forces.robot_obstacle_distance are bodies (-E) on a
+  /// Follow robot's repulsion map too, as on its attraction map and the
+  /// Escape robot's map, instead of eq. (13)'s +E sources (open).
+  bool repulsion_bodies = true;
   double threat_memory_merge = 1.0;  ///< sensed threats nearer than this to a remembered one are the same [m] (open)
   NovakParams novak;          ///< baseline "novak" (baseline_params.hpp)
   BerlingerParams berlinger;  ///< baseline "berlinger" (baseline_params.hpp)
