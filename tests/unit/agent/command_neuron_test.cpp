@@ -16,6 +16,14 @@ class HandSetGrid : public ::testing::Test {
  protected:
   HandSetGrid() : grid_(5, 5, ShuntingParams{}) {}
   void set(int ix, int iy, double x) { grid_.set_activity(ix, iy, x); }
+  /// Every neighbour of the centre an obstacle neuron (negative input and activity).
+  void wall_in() {
+    for (int ix = 1; ix <= 3; ++ix)
+      for (int iy = 1; iy <= 3; ++iy) {
+        set(ix, iy, -0.3);
+        if (ix != 2 || iy != 2) grid_.set_input(ix, iy, -70.0);
+      }
+  }
   ShuntingGrid grid_;
   const Cell centre_{2, 2};
 };
@@ -63,22 +71,14 @@ TEST_F(HandSetGrid, GivenTheNeuronItCameFromIsTheLowest_WhenRepelling_ThenTheNex
 }
 
 TEST_F(HandSetGrid, GivenTheNeuronItCameFromIsTheOnlyCandidate_WhenRepelling_ThenItIsStillChosen) {
-  for (int ix = 1; ix <= 3; ++ix)
-    for (int iy = 1; iy <= 3; ++iy) {
-      set(ix, iy, -0.3);
-      if (ix != 2 || iy != 2) grid_.set_input(ix, iy, -70.0);
-    }
+  wall_in();
   grid_.set_input(2, 1, 0.0);
   set(2, 1, 0.1);
   EXPECT_EQ(repulsion_command(grid_, centre_, Cell{2, 1}), (Cell{2, 1}));
 }
 
 TEST_F(HandSetGrid, GivenEveryNeighbourAnObstacle_WhenRepelling_ThenThereIsNoCommandNeuron) {
-  for (int ix = 1; ix <= 3; ++ix)
-    for (int iy = 1; iy <= 3; ++iy) {
-      set(ix, iy, -0.3);
-      if (ix != 2 || iy != 2) grid_.set_input(ix, iy, -70.0);
-    }
+  wall_in();
   EXPECT_FALSE(repulsion_command(grid_, centre_).has_value());
   EXPECT_FALSE(attraction_command(grid_, centre_).has_value());
 }
