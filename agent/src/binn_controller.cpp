@@ -85,8 +85,8 @@ Command BinnController::step(const SensorView& view) {
     have_heading_ = true;
   }
 
-  ModeInputs in;
   motion_.observe(view.robots, view.time_s);
+  ModeInputs in;
   in.senses_threat = !view.threats.empty();
   memory_.observe(view.threats);
   in.senses_new_threat = appearance_.observe(view.self, view.threats);
@@ -115,6 +115,10 @@ Command BinnController::step(const SensorView& view) {
 
   Eigen::Vector2d force = Eigen::Vector2d::Zero();
   steering_ = Steering::None;
+  if (mode_ != Mode::Escape) {  // a later Escape spell starts afresh
+    escape_cell_.reset();
+    escape_came_from_.reset();
+  }
   switch (mode_) {
     case Mode::Escape: force = escape_force(view); break;
     case Mode::Follow: force = follow_force(view); break;
