@@ -22,7 +22,11 @@ kill -KILL "$observer_pid"
 wait "$observer_pid" 2> /dev/null
 killed_rows=$(faults_rows "$run")
 mv "$run/logs/observer.log" "$run/logs/observer.first.log"
-faults_start_observer "$run"
+# Over UDP: a process restarted within the dead one's participant lease can
+# stay matched over Fast DDS 2.9.1's shared memory without receiving anything
+# (Fast-DDS #2811, #5053; seen here in 1 of 4 CI runs: matched, no RunInfo in
+# the world's 10 s linger). The world keeps its default transports.
+faults_start_observer "$run" --transport udp
 
 faults_wait_exit "$observer_pid" 180; rc=$?
 ((rc == 0)) || shoal_fail "the restarted observer exited $rc"
