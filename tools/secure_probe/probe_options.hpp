@@ -34,7 +34,8 @@ struct ProbeOptions {
   StopWhen stop_when = StopWhen::never;
   std::chrono::milliseconds linger{500};  ///< how long to go on once the stop condition holds
   /// When > 0 and stop_when is not never: a participant for which the stop condition does not hold
-  /// after this long is replaced by a new one (fresh GUID, fresh handshakes).
+  /// after this long gets a new one beside it (fresh GUID, fresh handshakes; the old one stays,
+  /// see ProbeRun::run).
   std::chrono::milliseconds retry_after{0};
   /// With retry_after: at most this many participants (0: no limit). Each one handshakes with
   /// every secure participant of the run, so an unbounded number slows everybody's start.
