@@ -9,6 +9,12 @@ add_library(shoal_agent
   src/adaptive_ratio.cpp
   src/threat_memory.cpp
   src/binn_controller.cpp
+  src/mode_observer.cpp
+  src/follower_memory.cpp
+  src/escape_trail.cpp
+  src/map_inputs.cpp
+  src/safe_ground.cpp
+  src/speed_law.cpp
   src/controller.cpp
   src/params_io.cpp
   src/baseline_params.cpp

@@ -28,7 +28,7 @@ source "$here/../tests/integration/lib.sh"
 usage() { sed -n '2,/^[^#]/{/^#/p}' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die_usage() { echo "launch-local: $*" >&2; usage >&2; exit 2; }
 
-scenario="" out="" method="proposed" params="" realtime=0 rate="" domain="" debug=0 record_views=0
+scenario="" out="" method="shoal" params="" realtime=0 rate="" domain="" debug=0 record_views=0
 qos="" transport="" secure="" start_timeout="" step_timeout="" log_level="info" omit=()
 discovery_server=auto wave=32 wave_pause=1
 while (($#)); do

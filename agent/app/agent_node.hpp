@@ -23,7 +23,7 @@ namespace shoal::agent_app {
 
 struct AgentConfig {
   std::uint32_t id = 0;
-  agent::Method method = agent::Method::Proposed;
+  agent::Method method = agent::Method::Shoal;
   agent::AgentParams params;
   bool debug = false;
   int debug_every = 10;  ///< publish the landscape every this many steps

@@ -24,7 +24,7 @@ int run(int argc, char** argv) {
   dds::CommonOptions common;
   std::uint32_t id = 0;
   std::string params_file;
-  std::string method_name = "proposed";
+  std::string method_name = "shoal";
   bool debug = false;
   int debug_every = 10;
   std::string record_views;
@@ -54,9 +54,13 @@ int run(int argc, char** argv) {
 
   dds::init_logging("agent-" + std::to_string(id), common.log_level);
   agent_app::AgentConfig config;
+  const auto method = agent::method_from_string(method_name);
+  if (!method) {
+    spdlog::error("--method {}: unknown method (one of {})", method_name, agent::method_names());
+    return dds::kExitUsage;
+  }
   try {
-    config.params = params_file.empty() ? agent::AgentParams{} : agent::load_params(params_file);
-    agent::validate(config.params, params_file.empty() ? "defaults" : params_file);
+    config.params = agent::load_method_params(*method, params_file);
   } catch (const agent::ParamsError& e) {
     spdlog::error("{}", e.what());
     return dds::kExitUsage;
@@ -70,11 +74,6 @@ int run(int argc, char** argv) {
   }
   if (app.count("--id") == 0) {
     std::cerr << "--id is required (unless --print-params)\n" << dds::usage_text(app, "--id");
-    return dds::kExitUsage;
-  }
-  const auto method = agent::method_from_string(method_name);
-  if (!method) {
-    spdlog::error("--method {}: unknown method (one of {})", method_name, agent::method_names());
     return dds::kExitUsage;
   }
   config.id = id;

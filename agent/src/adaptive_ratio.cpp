@@ -1,8 +1,6 @@
 #include "shoal/agent/adaptive_ratio.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <numbers>
 
 namespace shoal::agent {
 
@@ -20,10 +18,6 @@ double next_alpha_attraction(RatioRule rule, double alpha_A, const RatioInputs& 
   }
   const double delta = measure > desired_distance ? stride : -stride;
   return std::clamp(alpha_A + delta, 0.0, 1.0);
-}
-
-double speed_from_force(double force_magnitude, double max_speed) {
-  return std::atan(force_magnitude) * (2.0 / std::numbers::pi) * max_speed;
 }
 
 }  // namespace shoal::agent

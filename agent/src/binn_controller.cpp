@@ -4,9 +4,10 @@
 #include <cmath>
 #include <vector>
 
-#include "shoal/agent/command_neuron.hpp"
 #include "shoal/agent/hierarchy.hpp"
+#include "shoal/agent/map_inputs.hpp"
 #include "shoal/agent/mode_machine.hpp"
+#include "shoal/agent/speed_law.hpp"
 
 namespace shoal::agent {
 namespace {
@@ -14,9 +15,6 @@ namespace {
 ShuntingParams shunting_params(const BinnParams& b) {
   return ShuntingParams{b.A, b.B, b.D, b.mu, b.beta, b.sigma, b.cell_size, b.r0};
 }
-
-// Slower than this a sighted robot is standing (sensing noise, jitter) [m/s].
-constexpr double kMovingSpeed = 0.1;
 
 double distance(const SensedRobot& r, const Pose& p) { return std::hypot(r.x - p.x, r.y - p.y); }
 
@@ -29,28 +27,16 @@ Eigen::Vector2d towards(const NeuralMap& map, std::optional<Cell> command, const
   return gain * d / n;
 }
 
-/// Sets I at (x, y), or, when it lies beyond the map, at the map cell on the
-/// way to it from the robot: a place the robot remembers is still a direction.
-void set_point_or_towards(NeuralMap& map, const Pose& self, double x, double y, double value) {
-  if (map.cell_at(x, y)) {
-    map.set_point_input(x, y, value);
-    return;
+/// The outermost ring of cells of a map covering the arena: the walls.
+void stamp_border(NeuralMap& map, double value) {
+  auto& g = map.grid();
+  for (int ix = 0; ix < g.width(); ++ix) {
+    g.set_input(ix, 0, value);
+    g.set_input(ix, g.height() - 1, value);
   }
-  const Eigen::Vector2d from(self.x, self.y), to(x, y);
-  const Eigen::Vector2d lo = map.position(Cell{0, 0});
-  const Eigen::Vector2d hi = map.position(Cell{map.grid().width() - 1, map.grid().height() - 1});
-  double t = 1.0;
-  for (int k = 0; k < 2; ++k) {
-    const double d = to[k] - from[k];
-    if (d > 0.0 && to[k] > hi[k]) t = std::min(t, (hi[k] - from[k]) / d);
-    if (d < 0.0 && to[k] < lo[k]) t = std::min(t, (lo[k] - from[k]) / d);
-  }
-  const Eigen::Vector2d p = from + std::max(t, 0.0) * (to - from);
-  if (map.cell_at(p.x(), p.y())) {
-    map.set_point_input(p.x(), p.y(), value);
-  } else {  // rounding at the border: the nearest neuron inside
-    const Eigen::Vector2d q = p.cwiseMax(lo).cwiseMin(hi);
-    map.set_point_input(q.x(), q.y(), value);
+  for (int iy = 0; iy < g.height(); ++iy) {
+    g.set_input(0, iy, value);
+    g.set_input(g.width() - 1, iy, value);
   }
 }
 
@@ -75,50 +61,40 @@ BinnController::BinnController(const AgentParams& params, RatioRule rule)
     : params_(params),
       shunting_(shunting_params(params.binn)),
       rule_(rule),
+      command_rules_{params.rules.skip_obstacle_cells, params.rules.inhibited_fallback},
       alpha_A_(rule == RatioRule::Fixed ? params.adaptive.fixed_alpha_A : params.adaptive.initial_alpha_A),
-      memory_(params.threat_memory_merge),
-      appearance_(params.sensing_range, params.threat_memory_merge) {}
+      modes_(params.sensing_range, params.threat_memory_merge, params.rules.new_threat_in_range_only),
+      follower_(params.rules, params.forces.desired_distance, params.binn.cell_size, params.sensing_range) {}
+
+double BinnController::escape_distance() const {
+  double d = params_.forces.safe_distance;
+  if (params_.rules.escape_distance_grows && seen_ids_.size() > 1) {
+    d += params_.forces.escape_distance_per_robot * static_cast<double>(seen_ids_.size() - 1);
+  }
+  return d;
+}
 
 Command BinnController::step(const SensorView& view) {
   if (!have_heading_) {
     heading_ = view.self.heading;
     have_heading_ = true;
   }
-
   motion_.observe(view.robots, view.time_s);
-  ModeInputs in;
-  in.senses_threat = !view.threats.empty();
-  memory_.observe(view.threats);
-  in.senses_new_threat = appearance_.observe(view.self, view.threats);
-  std::map<std::uint32_t, Mode> seen_modes;
-  for (const auto& r : view.robots) {
-    in.sees_escape = in.sees_escape || r.mode == Mode::Escape;
-    in.sees_follow = in.sees_follow || r.mode == Mode::Follow;
-    const auto before = last_seen_modes_.find(r.id);
-    if (before != last_seen_modes_.end() && before->second == Mode::Follow && r.mode == Mode::Escape) {
-      in.sees_new_escape = true;
-    }
-    seen_modes.emplace(r.id, r.mode);
-  }
-  last_seen_modes_ = std::move(seen_modes);
+  for (const auto& r : view.robots) seen_ids_.insert(r.id);
 
-  mode_ = next_mode(mode_, in);
+  const ModeInputs in = modes_.observe(view);
+  mode_ = next_mode(mode_, in, params_.rules.handoff_needs_no_threat);
   const std::int32_t index_before = hierarchy_;
   hierarchy_ = hierarchy_index(mode_, view.robots, hierarchy_);
-  if (params_.remember_target && params_.search_when_cut_off && mode_ == Mode::Follow) {
-    update_search(view, index_before);
+  if (mode_ == Mode::Follow) {
+    hierarchy_ = follower_.update_search(view, index_before, hierarchy_);
   } else {
-    searching_ = false;
-    // a memory from before an Escape spell is no place to search later
-    if (params_.search_when_cut_off && mode_ != Mode::Follow) last_target_.reset();
+    follower_.forget();
   }
+  if (mode_ != Mode::Escape) trail_.reset();  // a later Escape spell starts afresh
 
   Eigen::Vector2d force = Eigen::Vector2d::Zero();
   steering_ = Steering::None;
-  if (mode_ != Mode::Escape) {  // a later Escape spell starts afresh
-    escape_cell_.reset();
-    escape_came_from_.reset();
-  }
   switch (mode_) {
     case Mode::Escape: force = escape_force(view); break;
     case Mode::Follow: force = follow_force(view); break;
@@ -140,42 +116,54 @@ Command BinnController::step(const SensorView& view) {
   return c;
 }
 
-void BinnController::stamp_obstacles(NeuralMap& map, const SensorView& view) const {
-  for (const auto& o : view.obstacles) map.set_disk_input(o.x, o.y, o.radius, -params_.binn.E);
-}
-
-void BinnController::stamp_robot_obstacles(NeuralMap& map, const SensorView& view,
-                                           const std::vector<SensedRobot>* except) const {
-  const double reach = params_.forces.robot_obstacle_distance;
-  for (const auto& r : view.robots) {
-    const double d = distance(r, view.self);
-    if (!(d > 0.0 && d <= reach)) continue;
-    if (except != nullptr &&
-        std::any_of(except->begin(), except->end(), [&](const SensedRobot& t) { return t.id == r.id; })) {
-      continue;
-    }
-    map.set_point_input(r.x, r.y, -params_.binn.E);
-  }
-}
-
 Eigen::Vector2d BinnController::escape_force(const SensorView& view) {
   if (!arena_map_) arena_map_ = NeuralMap::covering(view.arena, shunting_);
   steering_ = Steering::Arena;
   NeuralMap& map = *arena_map_;
+  if (params_.rules.escape_to_safe_ground) return safe_ground_force(view, map);
+  const double E = params_.binn.E;
   map.grid().clear_input();
-  for (const auto& t : memory_.threats()) map.set_point_input(t.x, t.y, params_.binn.E);  // eq. (13)
-  stamp_obstacles(map, view);
-  stamp_robot_obstacles(map, view, nullptr);
+  for (const auto& t : modes_.memory().threats()) map.set_point_input(t.x, t.y, E);  // eq. (13)
+  stamp_obstacles(map, view, -E);
+  stamp_robot_bodies(map, view, params_.forces.robot_obstacle_distance, -E);
   map.grid().integrate(params_.binn.dt, params_.binn.iterations);
 
-  const double d = memory_.nearest_distance(view.self.x, view.self.y);
-  if (!(d > 0.0 && d <= params_.forces.safe_distance)) return Eigen::Vector2d::Zero();  // eq. (16)
+  const double d = modes_.memory().nearest_distance(view.self.x, view.self.y);
+  if (!(d > 0.0 && d <= escape_distance())) return Eigen::Vector2d::Zero();  // eq. (16)
   const auto here = map.cell_at(view.self.x, view.self.y);
   if (!here) return Eigen::Vector2d::Zero();
-  if (escape_cell_ && !(*escape_cell_ == *here)) escape_came_from_ = escape_cell_;
-  escape_cell_ = here;
-  const auto came_from = params_.escape_no_return ? escape_came_from_ : std::nullopt;
-  return towards(map, repulsion_command(map.grid(), *here, came_from), view.self, params_.forces.C_R);
+  const auto came_from = trail_.step(*here);
+  const auto avoid = params_.rules.escape_no_return ? came_from : std::nullopt;
+  return towards(map, repulsion_command(map.grid(), *here, avoid, command_rules_), view.self, params_.forces.C_R);
+}
+
+Eigen::Vector2d BinnController::safe_ground_force(const SensorView& view, NeuralMap& map) {
+  // Yang and Meng's navigation on the arena map: safe ground is the target
+  // (+E), obstacles, walls, other robots' bodies and the threats themselves
+  // are -E, and the robot climbs the landscape, which has no local maxima
+  // away from the targets, around whatever it senses in the way.
+  const double E = params_.binn.E;
+  const auto& f = params_.forces;
+  auto& g = map.grid();
+  g.clear_input();
+  safe_.update(map, view.arena, modes_.memory().threats(),
+               SafeGroundParams{escape_distance(), f.safe_ground_wall_margin, f.safe_ground_reach_fraction});
+  for (const Cell& c : safe_.cells()) g.set_input(c.ix, c.iy, E);
+  stamp_border(map, -E);
+  for (const auto& t : modes_.memory().threats()) map.set_point_input(t.x, t.y, -E);
+  stamp_obstacles(map, view, -E);
+  stamp_robot_bodies(map, view, f.robot_obstacle_distance, -E);
+  if (!arena_settled_) {  // a new map: let the targets' activity reach across it first
+    g.integrate(params_.binn.dt, f.safe_ground_settle_iterations);
+    arena_settled_ = true;
+  }
+  g.integrate(params_.binn.dt, params_.binn.iterations);
+
+  if (safe_.contains(view.self.x, view.self.y)) return Eigen::Vector2d::Zero();  // arrived: eq. (16)'s d > d_s
+  const auto here = map.cell_at(view.self.x, view.self.y);
+  if (!here) return Eigen::Vector2d::Zero();
+  trail_.step(*here);
+  return towards(map, attraction_command(g, *here, command_rules_), view.self, f.C_R);
 }
 
 void BinnController::prepare_local_maps(const SensorView& view) {
@@ -190,26 +178,19 @@ void BinnController::prepare_local_maps(const SensorView& view) {
   }
 }
 
-void BinnController::update_search(const SensorView& view, std::int32_t index_before) {
-  const bool memory_ahead =
-      last_target_ && (*last_target_ - Eigen::Vector2d(view.self.x, view.self.y)).norm() > params_.forces.desired_distance;
-  if (!memory_ahead || index_before < 1) {
-    searching_ = false;
-    return;
+double BinnController::obstacle_inhibition(const SensorView& view, const NeuralMap& attraction, Cell here) {
+  if (!params_.rules.inhibition_without_bodies) return neighbour_negative_activity(attraction.grid(), here);
+  if (!inhibition_map_) {
+    inhibition_map_ = NeuralMap::centred(params_.binn.local_size, view.self.x, view.self.y, shunting_);
+  } else {
+    inhibition_map_->recentre(view.self.x, view.self.y);
   }
-  if (searching_ && lower_index_count(view.robots, search_index_) > 0) {
-    searching_ = false;  // sees a robot as near the Escape robot as the one it lost
-  } else if (hierarchy_ > index_before) {
-    // No robot with an index lower than its own is in sight any more: it lost
-    // whom it followed. Peers of its index may still be in sight, but they are
-    // no nearer the Escape robot than it is; its own memory is a direction.
-    if (!searching_) search_index_ = index_before;
-    searching_ = true;
-    // Only robots with a higher index in sight (a rise by two or more): they
-    // got their index from it or from each other, so they are no reason to
-    // count up. It keeps its index, so its own followers keep following it.
-    if (hierarchy_ > index_before + 1) hierarchy_ = index_before;
-  }
+  NeuralMap& m = *inhibition_map_;
+  m.grid().clear_input();
+  m.set_outside_input(view.arena, -params_.binn.E);
+  stamp_obstacles(m, view, -params_.binn.E);
+  m.grid().integrate(params_.binn.dt, params_.binn.iterations);
+  return neighbour_negative_activity(m.grid(), here);
 }
 
 Eigen::Vector2d BinnController::follow_force(const SensorView& view) {
@@ -218,48 +199,16 @@ Eigen::Vector2d BinnController::follow_force(const SensorView& view) {
   NeuralMap& att = *attraction_map_;
   NeuralMap& rep = *repulsion_map_;
   const double E = params_.binn.E, Rd = params_.forces.desired_distance;
+  const auto& rules = params_.rules;
 
+  // Whom it follows (eq. 10), or the place it remembers instead (FollowerMemory).
   std::vector<SensedRobot> targets = attraction_targets(view.robots, hierarchy_, view.self.x, view.self.y);
-  // A robot that loses sight of every robot it follows heads for where it
-  // last saw one (its own memory, as the Escape robot remembers threats). A
-  // searching robot (update_search) does so even while it sees others.
-  bool heading_for_memory = false;
-  const Eigen::Vector2d self_p(view.self.x, view.self.y);
-  if (searching_) {
-    if (!last_target_ || (*last_target_ - self_p).norm() <= Rd) {
-      searching_ = false;  // got where it last saw whom it followed: follows whom it sees
-      last_target_.reset();
-    } else {
-      targets.clear();
-      heading_for_memory = true;
-    }
-  }
-  if (heading_for_memory) {
-    // keeps the memory: the robots it sees now are no nearer the Escape robot
-  } else if (!targets.empty()) {
-    const auto closest = std::min_element(targets.begin(), targets.end(), [&](const auto& a, const auto& b) {
-      return distance(a, view.self) < distance(b, view.self);
-    });
-    last_target_ = Eigen::Vector2d(closest->x, closest->y);
-    last_target_velocity_ = motion_.velocity(closest->id).value_or(Eigen::Vector2d::Zero());
-    went_on_ = false;
-  } else if (params_.remember_target && last_target_) {
-    if ((*last_target_ - self_p).norm() <= params_.binn.cell_size && params_.go_on_when_lost && !went_on_ &&
-        last_target_velocity_.norm() > kMovingSpeed) {
-      // nobody where it last saw whom it followed: that robot moved on, so
-      // does it, once, one sensing range the way that robot was going
-      *last_target_ += params_.sensing_range * last_target_velocity_.normalized();
-      went_on_ = true;
-    }
-    if ((*last_target_ - self_p).norm() <= params_.binn.cell_size) {
-      last_target_.reset();  // got there and nobody is in sight: lost
-    } else {
-      heading_for_memory = true;
-    }
-  }
-  stamp_robot_obstacles(att, view, &targets);
+  const std::optional<Eigen::Vector2d> place = follower_.place_to_head_for(view, targets, motion_);
+
+  // Stamp the inputs.
+  stamp_robot_bodies(att, view, params_.forces.robot_obstacle_distance, -E, targets);
   for (const auto& t : targets) att.set_point_input(t.x, t.y, E);  // eq. (10)
-  if (heading_for_memory) set_point_or_towards(att, view.self, last_target_->x(), last_target_->y(), E);
+  if (place) set_point_or_towards(att, view.self, place->x(), place->y(), E);
   int close = 0;
   std::vector<double> distances;
   distances.reserve(view.robots.size());
@@ -268,41 +217,46 @@ Eigen::Vector2d BinnController::follow_force(const SensorView& view) {
     distances.push_back(d);
     if (d > 0.0 && d <= Rd) {
       ++close;
-      // eq. (13), except that a robot nearer than robot_obstacle_distance is
-      // a body in the way (-E) here too: +E gives a gradient only a cell or
-      // two wide, so in a crowd two robots driven by repulsion alone closed in
-      const bool body = params_.repulsion_bodies && d <= params_.forces.robot_obstacle_distance;
+      // eq. (13), except that with rules.repulsion_bodies a robot nearer than
+      // robot_obstacle_distance is a body in the way (-E) here too: +E gives a
+      // gradient only a cell or two wide, so in a crowd two robots driven by
+      // repulsion alone closed in
+      const bool body = rules.repulsion_bodies && d <= params_.forces.robot_obstacle_distance;
       rep.set_point_input(r.x, r.y, body ? -E : E);
     }
   }
   for (const auto& t : view.threats) rep.set_point_input(t.x, t.y, E);
-  stamp_obstacles(att, view);
-  stamp_obstacles(rep, view);
+  stamp_obstacles(att, view, -E);
+  stamp_obstacles(rep, view, -E);
+
+  // Integrate.
   att.grid().integrate(params_.binn.dt, params_.binn.iterations);
   rep.grid().integrate(params_.binn.dt, params_.binn.iterations);
-
   const auto here = att.cell_at(view.self.x, view.self.y);  // the centre cell of both maps
   if (!here) return Eigen::Vector2d::Zero();
 
-  if (!distances.empty()) {  // Algorithm 1 needs neighbours to average over
+  // Adapt the ratio (Algorithm 1 needs neighbours to average over).
+  if (!distances.empty()) {
     const RatioInputs ratio{average_neighbour_distance(distances, params_.adaptive.average_over),
-                            neighbour_negative_activity(att.grid(), *here)};
+                            obstacle_inhibition(view, att, *here)};
     alpha_A_ = next_alpha_attraction(rule_, alpha_A_, ratio, Rd, params_.adaptive.stride,
                                      params_.adaptive.fixed_alpha_A);
   }
 
-  // eq. (24): every term of a sum shares its map's command neuron.
+  // Sum the forces, eq. (24): every term of a sum shares its map's command neuron.
   Eigen::Vector2d force = Eigen::Vector2d::Zero();
-  const int lower = heading_for_memory ? 1 : lower_index_count(view.robots, hierarchy_);
-  if (lower > 0 && (!targets.empty() || heading_for_memory)) {
+  const int lower = place ? 1 : lower_index_count(view.robots, hierarchy_);
+  if (lower > 0 && (!targets.empty() || place)) {
     // (full_memory_pull: alpha_A falls while a follower is within R_d, which
     // would leave a searching robot pushed along by its own followers)
-    const double weight = heading_for_memory && params_.full_memory_pull ? 1.0 : alpha_A_;
-    force += weight * lower * towards(att, attraction_command(att.grid(), *here), view.self, params_.forces.C_A);
+    const double weight = place && rules.full_memory_pull ? 1.0 : alpha_A_;
+    force += weight * lower *
+             towards(att, attraction_command(att.grid(), *here, command_rules_), view.self, params_.forces.C_A);
   }
   if (close > 0) {
     force += (1.0 - alpha_A_) * close *
-             towards(rep, repulsion_command(rep.grid(), *here), view.self, params_.forces.C_R);
+             towards(rep, repulsion_command(rep.grid(), *here, std::nullopt, command_rules_), view.self,
+                     params_.forces.C_R);
   }
   return force;
 }
@@ -318,11 +272,13 @@ Eigen::Vector2d BinnController::separation_force(const SensorView& view) {
       rep.set_point_input(r.x, r.y, params_.binn.E);
     }
   }
-  stamp_obstacles(rep, view);
+  stamp_obstacles(rep, view, -params_.binn.E);
   rep.grid().integrate(params_.binn.dt, params_.binn.iterations);
   const auto here = rep.cell_at(view.self.x, view.self.y);
   if (close == 0 || !here) return Eigen::Vector2d::Zero();
-  return (1.0 - alpha_A_) * close * towards(rep, repulsion_command(rep.grid(), *here), view.self, params_.forces.C_R);
+  return (1.0 - alpha_A_) * close *
+         towards(rep, repulsion_command(rep.grid(), *here, std::nullopt, command_rules_), view.self,
+                 params_.forces.C_R);
 }
 
 DebugSnapshot BinnController::debug() const {

@@ -2,7 +2,7 @@
 
 namespace shoal::agent {
 
-Mode next_mode(Mode current, const ModeInputs& in) {
+Mode next_mode(Mode current, const ModeInputs& in, bool handoff_needs_no_threat) {
   switch (current) {
     case Mode::Align:
       if (in.senses_threat) return Mode::Escape;
@@ -14,7 +14,8 @@ Mode next_mode(Mode current, const ModeInputs& in) {
       // The hand-off needs an observed Follow->Escape switch: two robots that
       // both escaped from the start never yield to each other, so the swarm
       // is never left without an Escape robot.
-      return (!in.senses_threat && in.sees_new_escape) ? Mode::Follow : Mode::Escape;
+      if (handoff_needs_no_threat && in.senses_threat) return Mode::Escape;
+      return in.sees_new_escape ? Mode::Follow : Mode::Escape;
   }
   return current;
 }

@@ -38,7 +38,7 @@ std::vector<Field> fields(AgentParams& p) {
   auto& a = p.adaptive;
   auto& n = p.novak;
   auto& g = p.berlinger;
-  return {
+  std::vector<Field> out{
       {"binn.A", &b.A, 0, kInf, true},
       {"binn.B", &b.B, 0, kInf, true},
       {"binn.D", &b.D, 0, kInf, true},
@@ -56,6 +56,10 @@ std::vector<Field> fields(AgentParams& p) {
       {"forces.desired_distance", &f.desired_distance, 0, kInf, true},
       {"forces.safe_distance", &f.safe_distance, 0, kInf, true},
       {"forces.robot_obstacle_distance", &f.robot_obstacle_distance, 0, kInf},
+      {"forces.escape_distance_per_robot", &f.escape_distance_per_robot, 0, kInf},
+      {"forces.safe_ground_wall_margin", &f.safe_ground_wall_margin, 0, kInf},
+      {"forces.safe_ground_reach_fraction", &f.safe_ground_reach_fraction, 0, 1, true},
+      {"forces.safe_ground_settle_iterations", &f.safe_ground_settle_iterations, 0, 100000},
       {"adaptive.stride", &a.stride, 0, 1},
       {"adaptive.initial_alpha_A", &a.initial_alpha_A, 0, 1},
       {"adaptive.fixed_alpha_A", &a.fixed_alpha_A, 0, 1},
@@ -63,12 +67,6 @@ std::vector<Field> fields(AgentParams& p) {
       {"max_speed", &p.max_speed, 0, kInf, true},
       {"sensing_range", &p.sensing_range, 0, kInf, true},
       {"align", &p.align, 0, 0},
-      {"remember_target", &p.remember_target, 0, 0},
-      {"search_when_cut_off", &p.search_when_cut_off, 0, 0},
-      {"full_memory_pull", &p.full_memory_pull, 0, 0},
-      {"go_on_when_lost", &p.go_on_when_lost, 0, 0},
-      {"escape_no_return", &p.escape_no_return, 0, 0},
-      {"repulsion_bodies", &p.repulsion_bodies, 0, 0},
       {"threat_memory_merge", &p.threat_memory_merge, 0, kInf},
       // baselines (ranges and cross-field rules also in baseline_params.cpp)
       {"novak.cohesion_gain", &n.cohesion_gain, 0, kInf},
@@ -100,6 +98,9 @@ std::vector<Field> fields(AgentParams& p) {
       {"berlinger.threat_merge_distance", &g.threat_merge_distance, 0, kInf},
       {"berlinger.track_timeout_s", &g.track_timeout_s, 0, kInf, true},
   };
+  // shoal's rules (shoal_rules.hpp): all false in the paper's method
+  for (const auto& s : kRuleSwitches) out.push_back({std::string("rules.") + s.name, &(p.rules.*s.member), 0, 0});
+  return out;
 }
 
 std::string range_text(const Field& f) {
@@ -174,8 +175,8 @@ void read_field(const Field& f, const YAML::Node& node, std::string_view source)
 
 }  // namespace
 
-AgentParams parse_params(std::string_view yaml_text, std::string_view source_name) {
-  AgentParams p;
+AgentParams parse_params(std::string_view yaml_text, std::string_view source_name, const AgentParams& base) {
+  AgentParams p = base;
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml_text));
@@ -218,6 +219,8 @@ AgentParams parse_params(std::string_view yaml_text, std::string_view source_nam
       }
     } else if (const Field* f = find(key)) {
       read_field(*f, kv.second, source_name);
+    } else if (find("rules." + key) != nullptr) {
+      fail(where, key_text(key), fmt::format("unknown parameter (shoal's rules are in the group rules: rules.{})", key_text(key)));
     } else {
       fail(where, key_text(key), "unknown parameter");
     }
@@ -235,12 +238,20 @@ AgentParams parse_params(std::string_view yaml_text, std::string_view source_nam
   return p;
 }
 
-AgentParams load_params(const std::filesystem::path& file) {
+AgentParams load_params(const std::filesystem::path& file, const AgentParams& base) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ParamsError(fmt::format("{}: cannot be read", file.string()));
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_params(ss.str(), file.string());
+  return parse_params(ss.str(), file.string(), base);
+}
+
+AgentParams paper_params() {
+  AgentParams p;
+  p.rules = ShoalRules::none();
+  p.forces.robot_obstacle_distance = 0.0;
+  p.adaptive.average_over = 0;
+  return p;
 }
 
 void validate(const AgentParams& params, std::string_view source_name) {

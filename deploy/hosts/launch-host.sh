@@ -24,7 +24,7 @@ source "$here/../../tests/integration/lib.sh"
 usage() { sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die_usage() { echo "launch-host: $*" >&2; exit 2; }
 
-roles="" scenario="" agent_spec="" out="" domain="" qos="" secure="" server_address="" method="proposed"
+roles="" scenario="" agent_spec="" out="" domain="" qos="" secure="" server_address="" method="shoal"
 params="" realtime=0 rate="" start_timeout="" step_timeout="" transport="" log_level="info"
 while (($#)); do
   case $1 in

@@ -45,7 +45,7 @@ std::size_t state_size(const shoal::WorldState& s) {
 
 int main(int argc, char** argv) {
   CLI::App app{"shoal-bench-sizes: mean serialized sizes of a lock-step run's samples (JSON on stdout)"};
-  std::string scenario_file, params_file, method_name = "proposed";
+  std::string scenario_file, params_file, method_name = "shoal";
   int max_steps = 0;
   app.add_option("--scenario", scenario_file, "scenario YAML")->required()->check(CLI::ExistingFile);
   app.add_option("--params", params_file, "agent parameters YAML")->check(CLI::ExistingFile);
@@ -66,8 +66,7 @@ int main(int argc, char** argv) {
   }
   try {
     const shoal::world::Scenario scenario = shoal::world::load_scenario(scenario_file);
-    const shoal::agent::AgentParams params =
-        params_file.empty() ? shoal::agent::AgentParams{} : shoal::agent::load_params(params_file);
+    const shoal::agent::AgentParams params = shoal::agent::load_method_params(*method, params_file);
     shoal::world::World w(scenario);
     std::vector<std::unique_ptr<shoal::agent::Controller>> controllers;
     for (std::size_t i = 0; i < w.robot_count(); ++i) controllers.push_back(shoal::agent::make_controller(*method, params));

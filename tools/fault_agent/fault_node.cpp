@@ -27,7 +27,7 @@ constexpr auto kHelloPeriod = std::chrono::milliseconds(200);
 
 FaultNode::FaultNode(FaultConfig config, const dds::ParticipantOptions& participant)
     : config_(std::move(config)),
-      controller_(agent::make_controller(agent::Method::Proposed, config_.params)) {
+      controller_(agent::make_controller(agent::Method::Shoal, config_.params)) {
   participant_ = std::make_unique<dds::Participant>(participant);
   auto* sensor = participant_->topic<wire::SensorViewPubSubType>(topics::sensor(config_.id));
   auto* cmd = participant_->topic<wire::CommandPubSubType>(topics::command(config_.id));
@@ -51,7 +51,7 @@ void FaultNode::finish(int exit_code) {
 int FaultNode::run() {
   // The hello of shoal-agent with the proposed method and these parameters,
   // so the world sees nothing unusual before the first view.
-  wire::Command announce = agent_app::hello(config_.id, "proposed", agent::params_sha256(config_.params));
+  wire::Command announce = agent_app::hello(config_.id, "shoal", agent::params_sha256(config_.params));
   const auto give_up = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                           std::chrono::duration<double>(config_.start_timeout_s));
   std::unique_lock lock(state_mutex_);

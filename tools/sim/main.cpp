@@ -18,7 +18,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"shoal-sim: run a scenario with world and controllers in one process (lock-step)"};
-  std::string scenario_file, params_file, method_name = "proposed", out_dir, log_level = "info";
+  std::string scenario_file, params_file, method_name = "shoal", out_dir, log_level = "info";
   int debug_every = 0;
   bool brute_force = false, quiet = false, no_pictures = false;
   app.add_option("--scenario", scenario_file, "scenario YAML")->required()->check(CLI::ExistingFile);
@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   shoal::agent::AgentParams params;
   try {
     scenario = shoal::world::load_scenario(scenario_file);
-    if (!params_file.empty()) params = shoal::agent::load_params(params_file);
+    params = shoal::agent::load_method_params(*method, params_file);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shoal-sim: %s\n", e.what());
     return 2;

@@ -12,7 +12,7 @@
 namespace shoal::tools {
 
 struct SimOptions {
-  agent::Method method = agent::Method::Proposed;
+  agent::Method method = agent::Method::Shoal;
   int debug_every = 0;  ///< record landscapes every K steps (0: never)
   world::SensingIndex sensing = world::SensingIndex::Grid;
   bool pictures = true;  ///< trajectory.svg/.png and replay.html (studies skip them)

@@ -16,6 +16,7 @@
 #include "case_generator.hpp"
 #include "paper_command.hpp"
 #include "run_command.hpp"
+#include "shoal/agent/controller.hpp"
 #include "shoal/cli/usage.hpp"
 
 namespace {
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
   run->add_option("--cases", ro.cases, "the first K cases of each family (seeds first-seed .. first-seed+K-1)")
       ->check(CLI::Range(1, 100000));
   run->add_option("--first-seed", ro.first_seed, "seed of the first case");
-  run->add_option("--methods", ro.methods, "comma-separated methods, or all: proposed, fixed-ratio, zhao, novak, berlinger");
+  run->add_option("--methods", ro.methods, std::string("comma-separated methods, or all: ") + std::string(shoal::agent::method_names()));
   run->add_option("--out", run_out, "study directory")->required();
   run->add_option("--jobs", ro.jobs, "runs in parallel (default: hardware cores)")->check(CLI::Range(1, 1024));
   run->add_option("--params", ro.params_file, "agent parameters YAML (default: built-in defaults)")->check(CLI::ExistingFile);

@@ -18,8 +18,7 @@ int paper_command(const PaperCommandOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   PaperPlan plan;
   try {
-    const agent::AgentParams base = opt.params_file.empty() ? agent::AgentParams{} : agent::load_params(opt.params_file);
-    plan = make_paper_plan(base, opt.cases);
+    plan = make_paper_plan(method_params_from(opt.params_file), opt.cases);
   } catch (const std::exception& e) {
     fmt::print(stderr, "shoal-study paper: {}\n", e.what());
     return 2;

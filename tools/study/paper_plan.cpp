@@ -22,30 +22,31 @@ std::vector<SweepPoint> sweep(const agent::AgentParams& base, const std::string&
 
 }  // namespace
 
-PaperPlan make_paper_plan(const agent::AgentParams& base, int cases) {
+PaperPlan make_paper_plan(const MethodParams& base_of, int cases) {
   using agent::Method;
   PaperPlan p;
   p.cases = cases;
-  p.base = base;
+  p.base = base_of(Method::Shoal);
+  const agent::AgentParams& base = p.base;
   const auto moving = generated_cases("moving", cases);
   const std::vector<std::vector<ParamOverride>> defaults{{}};
   // Table I
-  add_runs(p.runs, moving, {Method::Proposed, Method::FixedRatio, Method::Zhao, Method::Novak, Method::Berlinger}, base,
-           defaults);
+  add_runs(p.runs, moving, agent::all_methods(), base_of, defaults);
   // Fig. 7
   for (const char* family : {"static", "new-threats"}) {
-    add_runs(p.runs, generated_cases(family, cases), {Method::Proposed, Method::FixedRatio}, base, defaults);
+    add_runs(p.runs, generated_cases(family, cases), {Method::Paper, Method::Shoal, Method::FixedRatio}, base_of,
+             defaults);
   }
   // Tables II and III
   std::vector<std::vector<ParamOverride>> a_variants, mu_variants, sigma_variants;
   p.a_points = sweep(base, "binn.A", paper::kA, a_variants);
   p.mu_points = sweep(base, "binn.mu", paper::kMu, mu_variants);
-  add_runs(p.runs, moving, {Method::Proposed}, base, a_variants);
-  add_runs(p.runs, moving, {Method::Proposed}, base, mu_variants);
+  add_runs(p.runs, moving, {Method::Shoal}, base_of, a_variants);
+  add_runs(p.runs, moving, {Method::Shoal}, base_of, mu_variants);
   // Fig. 10
   p.sigma_points = sweep(base, "binn.sigma", paper::kSigma, sigma_variants);
   const StudyCase clearance{"clearance", 1, "clearance-001", clearance_scenario_yaml()};
-  add_runs(p.runs, {clearance}, {Method::Proposed}, base, sigma_variants);
+  add_runs(p.runs, {clearance}, {Method::Shoal}, base_of, sigma_variants);
   return p;
 }
 

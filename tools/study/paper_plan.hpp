@@ -29,7 +29,7 @@ struct PaperPlan {
 };
 
 /// @param cases K: cases 1..K of each family (the study never uses other seeds)
-PaperPlan make_paper_plan(const agent::AgentParams& base, int cases);
+PaperPlan make_paper_plan(const MethodParams& base_of, int cases);
 
 /// The rows of `rows` with this family, method and overrides label, in row order.
 std::vector<const RunRow*> select_rows(const std::vector<RunRow>& rows, const std::string& family,

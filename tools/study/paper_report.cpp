@@ -30,11 +30,12 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-const std::vector<std::string> kMethods{"proposed", "fixed-ratio", "zhao", "novak", "berlinger"};
+const std::vector<std::string> kMethods{"paper", "shoal", "fixed-ratio", "zhao", "novak", "berlinger"};
 const std::vector<std::string> kFamilies{"static", "moving", "new-threats"};
 
 std::string method_title(const std::string& m) {
-  if (m == "proposed") return "Proposed";
+  if (m == "paper") return "Paper, as written (Li & Yang)";
+  if (m == "shoal") return "shoal (the paper's controller with shoal's rules)";
   if (m == "fixed-ratio") return "Fixed ratio (ablation)";
   if (m == "zhao") return "Zhao et al. (distance-based ratio)";
   if (m == "novak") return "Novák et al.";
@@ -43,7 +44,8 @@ std::string method_title(const std::string& m) {
 }
 
 std::string colour_of(const std::string& m) {
-  if (m == "proposed") return "#2e7d32";
+  if (m == "paper") return "#6d4c41";
+  if (m == "shoal") return "#2e7d32";
   if (m == "fixed-ratio") return "#f9a825";
   if (m == "zhao") return "#1565c0";
   if (m == "novak") return "#8e24aa";
@@ -245,7 +247,7 @@ void table_one(Context& c) {
   d.heading(2, "Table I: methods in the moving-obstacle family");
   std::map<std::string, GroupStats> g;
   for (const auto& m : kMethods) g[m] = stats(c, "moving", m);
-  const GroupStats& prop = g["proposed"];
+  const GroupStats& prop = g["shoal"];
   const auto paper_prop = *paper_row(paper::kTableI, "proposed");
   d.paragraph(fmt::format(
       "{} moving-obstacle cases (seeds 1–{}), every method on every case. Escape time and energy are mean ± sd over "
@@ -256,7 +258,8 @@ void table_one(Context& c) {
   std::vector<std::vector<std::string>> rows, csv;
   for (const auto& m : kMethods) {
     const auto& s = g[m];
-    const auto p = paper_row(paper::kTableI, m);
+    // the paper's row is its proposed method: ours as written, and shoal's
+    const auto p = paper_row(paper::kTableI, m == "paper" || m == "shoal" ? std::string("proposed") : m);
     rows.push_back({method_title(m), success_cell(s), p ? fmt::format("{:.0f} %", p->success_pct) : "–",
                     ms_n(s.escape_time_success, 1), p ? fmt::format("{:.1f}", p->escape_time_s) : "–",
                     ms(s.energy_success, 2), p ? fmt::format("{:.2f}", p->energy_kj) : "–",
@@ -303,11 +306,11 @@ void table_one(Context& c) {
 
   // figures
   BarChart success{"Table I: success rate, moving obstacles", "success rate [%]", {}, {}, "{:.0f}", 110.0};
-  BarSeries ours{"ours", colour_of("proposed"), {}, {}, {}}, theirs{"paper", kPaperColour, {}, {}, {}};
+  BarSeries ours{"ours", colour_of("shoal"), {}, {}, {}}, theirs{"paper", kPaperColour, {}, {}, {}};
   BarChart time{"Table I: escape time (successful runs, mean ± sd)", "escape time [s]", {}, {}, "{:.1f}", {}};
-  BarSeries t_ours{"ours", colour_of("proposed"), {}, {}, {}}, t_paper{"paper", kPaperColour, {}, {}, {}};
+  BarSeries t_ours{"ours", colour_of("shoal"), {}, {}, {}}, t_paper{"paper", kPaperColour, {}, {}, {}};
   BarChart energy{"Table I: energy relative to the proposed method", "energy / proposed", {}, {}, "{:.2f}", {}};
-  BarSeries e_ours{"ours", colour_of("proposed"), {}, {}, {}}, e_paper{"paper", kPaperColour, {}, {}, {}};
+  BarSeries e_ours{"ours", colour_of("shoal"), {}, {}, {}}, e_paper{"paper", kPaperColour, {}, {}, {}};
   for (const auto& m : kMethods) {
     const auto& s = g[m];
     const auto p = paper_row(paper::kTableI, m);
@@ -339,9 +342,9 @@ void table_one(Context& c) {
 
   // point-by-point comparison
   std::vector<std::string> pts;
-  std::vector<std::string> order_ours, order_paper{"proposed", "zhao", "novak", "berlinger"};
+  std::vector<std::string> order_ours, order_paper{"shoal", "zhao", "novak", "berlinger"};
   {
-    std::vector<std::string> four{"proposed", "zhao", "novak", "berlinger"};
+    std::vector<std::string> four{"shoal", "zhao", "novak", "berlinger"};
     std::stable_sort(four.begin(), four.end(),
                      [&](const auto& a, const auto& b) { return g[a].success_rate > g[b].success_rate; });
     order_ours = four;
@@ -354,7 +357,7 @@ void table_one(Context& c) {
   pts.push_back(fmt::format("Success ranking of the four methods of Table I: paper {}; ours {} ({}).",
                             join(order_paper, " > "), join(order_ours, " ≥ "),
                             order_ours == order_paper ? "**same order**" : "**different order**"));
-  for (const auto& m : std::vector<std::string>{"proposed", "zhao", "novak", "berlinger"}) {
+  for (const auto& m : std::vector<std::string>{"shoal", "zhao", "novak", "berlinger"}) {
     const auto p = *paper_row(paper::kTableI, m);
     const auto& s = g[m];
     const bool inside = p.success_pct / 100 >= s.success_ci.lo - 1e-9 && p.success_pct / 100 <= s.success_ci.hi + 1e-9;
@@ -378,7 +381,7 @@ void table_one(Context& c) {
         : same_side(rt, pt) && same_side(re, pe) ? "same direction as the paper (**agrees in direction**)"
                                                  : "**differs in direction** from the paper"));
   }
-  if (const auto t = anatomy_sentence("Proposed", "moving obstacles", anatomy.at("proposed")); !t.empty()) pts.push_back(t);
+  if (const auto t = anatomy_sentence("Proposed", "moving obstacles", anatomy.at("shoal")); !t.empty()) pts.push_back(t);
   c.summary_points.insert(c.summary_points.end(), pts.begin(), pts.end());
 
   d.heading(3, "Why each method ends as it does (from its own rules)");
@@ -400,7 +403,7 @@ void table_one(Context& c) {
   };
   const auto& bl = anatomy.at("berlinger");
   d.bullets({
-      bullet("proposed", "The Escape robot descends its own BINN landscape (threat +E, obstacles −E); Follow robots "
+      bullet("shoal", "The Escape robot descends its own BINN landscape (threat +E, obstacles −E); Follow robots "
                          "move up the attraction landscape toward the robot of lowest hierarchy index they see, and "
                          "raise α_A while negative activity (an obstacle) surrounds them."),
       bullet("zhao", "Everything as the proposed method except the ratio rule: α_A follows only whether Avr(i) exceeds "
@@ -445,7 +448,7 @@ void figure_seven(Context& c) {
   BarChart time{"Fig. 7(a): escape time (successful runs)", "escape time [s]", {}, {}, "{:.1f}", {}};
   BarChart energy{"Fig. 7(b): energy (successful runs)", "energy [kJ]", {}, {}, "{:.2f}", {}};
   std::map<std::string, BarSeries> ts, es;
-  for (const auto& m : {"proposed", "fixed-ratio"}) {
+  for (const auto& m : {"shoal", "fixed-ratio"}) {
     ts[m] = {m, colour_of(m), {}, {}, {}};
     es[m] = {m, colour_of(m), {}, {}, {}};
   }
@@ -453,7 +456,7 @@ void figure_seven(Context& c) {
     time.groups.push_back(f);
     energy.groups.push_back(f);
     std::map<std::string, GroupStats> g;
-    for (const auto& m : {"proposed", "fixed-ratio"}) {
+    for (const auto& m : {"shoal", "fixed-ratio"}) {
       g[m] = stats(c, f, m);
       const auto& s = g[m];
       rows.push_back({f, m, success_cell(s), ms_n(s.escape_time_success, 1), ms_n(s.energy_success, 2),
@@ -468,10 +471,10 @@ void figure_seven(Context& c) {
                      csv_num(s.escape_time_success.n ? s.escape_time_success.mean : kNaN), csv_num(s.escape_time_success.sd),
                      csv_num(s.energy_success.n ? s.energy_success.mean : kNaN), csv_num(s.energy_success.sd)});
     }
-    const double st = 1 - ratio(g["proposed"].escape_time_success, g["fixed-ratio"].escape_time_success);
-    const double se = 1 - ratio(g["proposed"].energy_success, g["fixed-ratio"].energy_success);
+    const double st = 1 - ratio(g["shoal"].escape_time_success, g["fixed-ratio"].escape_time_success);
+    const double se = 1 - ratio(g["shoal"].energy_success, g["fixed-ratio"].energy_success);
     // paired: cases where both succeeded
-    const auto pr = select_rows(c.rows, f, "proposed", ""), fr = select_rows(c.rows, f, "fixed-ratio", "");
+    const auto pr = select_rows(c.rows, f, "shoal", ""), fr = select_rows(c.rows, f, "fixed-ratio", "");
     std::vector<double> tp, tf, ep, ef;
     for (const auto* a : pr) {
       for (const auto* b : fr) {
@@ -501,13 +504,13 @@ void figure_seven(Context& c) {
                                      : "**same direction, smaller saving**"));
       c.summary_points.push_back(fmt::format(
           "Fig. 7, moving obstacles, success: proposed {} vs fixed ratio {} (the paper's Fig. 7 shows no success rates).",
-          pct(g["proposed"].success_rate), pct(g["fixed-ratio"].success_rate)));
+          pct(g["shoal"].success_rate), pct(g["fixed-ratio"].success_rate)));
     } else {
       c.summary_points.push_back(fmt::format(
           "Fig. 7, {}: saving {} time, {} energy (paired over {} cases: {} / {}); success proposed {} vs fixed ratio "
           "{}. The paper: the proposed method is more effective in all scenarios — {}.",
           f, saving_text(st), saving_text(se), tp.size(), saving_text(pst), saving_text(pse),
-          pct(g["proposed"].success_rate), pct(g["fixed-ratio"].success_rate),
+          pct(g["shoal"].success_rate), pct(g["fixed-ratio"].success_rate),
           both_positive ? "**agrees in direction**" : "**differs**: the proposed method is not both faster and cheaper here"));
     }
   }
@@ -522,11 +525,11 @@ void figure_seven(Context& c) {
                    "energy_sd_kj"},
                   csv);
   for (const auto& f : {"static", "new-threats"}) {
-    const auto a = anatomy_table(c, f, {"proposed", "fixed-ratio"}, false);
-    if (const auto t = anatomy_sentence("Proposed", f, a.at("proposed")); !t.empty()) c.summary_points.push_back(t);
+    const auto a = anatomy_table(c, f, {"shoal", "fixed-ratio"}, false);
+    if (const auto t = anatomy_sentence("Proposed", f, a.at("shoal")); !t.empty()) c.summary_points.push_back(t);
   }
-  time.series = {ts["proposed"], ts["fixed-ratio"]};
-  energy.series = {es["proposed"], es["fixed-ratio"]};
+  time.series = {ts["shoal"], ts["fixed-ratio"]};
+  energy.series = {es["shoal"], es["fixed-ratio"]};
   d.figure(FigureFiles::rel("fig7_time"), c.figures.write("fig7_time", bar_chart_svg(time)),
            "Fig. 7(a) recomputed: escape time, mean ± sd over successful runs (n under each bar).");
   d.figure(FigureFiles::rel("fig7_energy"), c.figures.write("fig7_energy", bar_chart_svg(energy)),
@@ -548,13 +551,13 @@ void sweep_table(Context& c, const std::string& title, const std::string& symbol
   std::vector<double> our_t, our_e, paper_t, paper_e;  // rows where every run succeeded (the paper's condition)
   BarChart time{title + ": escape time (successful runs)", "escape time [s]", {}, {}, "{:.1f}", {}};
   BarChart energy{title + ": energy (successful runs)", "energy [kJ]", {}, {}, "{:.2f}", {}};
-  BarSeries ts{"ours", colour_of("proposed"), {}, {}, {}}, es{"ours", colour_of("proposed"), {}, {}, {}};
+  BarSeries ts{"ours", colour_of("shoal"), {}, {}, {}}, es{"ours", colour_of("shoal"), {}, {}, {}};
   BarSeries tp{"paper", kPaperColour, {}, {}, {}};
   std::vector<std::string> outside_ci;  // rows whose paper success lies outside our 95 % interval
   double lo_rate = 1.0, hi_rate = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto& pt = points[i];
-    const auto s = stats(c, "moving", "proposed", pt.label);
+    const auto s = stats(c, "moving", "shoal", pt.label);
     const auto& p = paper_rows[i];
     const std::string v = fmt::format("{}", pt.value);
     rows.push_back({fmt::format("{} = {}{}", symbol, v, pt.label.empty() ? " (default)" : ""), success_cell(s),
@@ -644,7 +647,7 @@ void figure_ten(Context& c) {
   std::vector<double> clearances;
   std::vector<std::string> labels;
   for (const auto& pt : c.plan.sigma_points) {
-    const auto sel = select_rows(c.rows, "clearance", "proposed", pt.label);
+    const auto sel = select_rows(c.rows, "clearance", "shoal", pt.label);
     if (sel.empty()) continue;
     const RunRow& r = *sel.front();
     runs.push_back(observer::read_run_dir(c.dir / r.run_dir));
@@ -719,7 +722,7 @@ void figure_eleven(Context& c) {
   std::map<std::string, AlphaRunAnalysis> example;
   for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(c.plan.cases); ++seed) {
     std::map<std::string, AlphaRunAnalysis> here;
-    for (const auto& m : {"proposed", "zhao"}) {
+    for (const auto& m : {"shoal", "zhao"}) {
       const auto sel = select_rows(c.rows, "moving", m, "");
       const RunRow* row = nullptr;
       for (const auto* r : sel) row = r->case_seed == seed ? r : row;
@@ -740,13 +743,13 @@ void figure_eleven(Context& c) {
       here[m] = std::move(a);
     }
     // the example: the first case (lowest seed) where both methods spend >= 1 s near the moving obstacle
-    if (!example_seed && here.size() == 2 && here["proposed"].near_steps >= 10 && here["zhao"].near_steps >= 10) {
+    if (!example_seed && here.size() == 2 && here["shoal"].near_steps >= 10 && here["zhao"].near_steps >= 10) {
       example_seed = seed;
       example = std::move(here);
     }
   }
   std::vector<std::vector<std::string>> rows, csv;
-  for (const auto& m : {"proposed", "zhao"}) {
+  for (const auto& m : {"shoal", "zhao"}) {
     auto& s = ma[m];
     const double up = s.near_steps ? static_cast<double>(s.near_up) / static_cast<double>(s.near_steps) : kNaN;
     const double down = s.near_steps ? static_cast<double>(s.near_down) / static_cast<double>(s.near_steps) : kNaN;
@@ -769,7 +772,7 @@ void figure_eleven(Context& c) {
   LineChart aligned{"Fig. 11b: α_A around a follower's first approach to the moving obstacle (all runs)",
                     "time from the first approach [s]", "α_A", {}, {{0.0, 20.0}}, "", std::pair<double, double>{0.0, 1.0}};
   const auto offsets = entry_offsets_s();
-  for (const auto& m : {"proposed", "zhao"}) {
+  for (const auto& m : {"shoal", "zhao"}) {
     LineSeries s{fmt::format("{} (mean ± sd, {} approaches)", m, ma[m].entries.size()), colour_of(m), {}, {}, {}, {}, false};
     for (std::size_t k = 0; k < offsets.size(); ++k) {
       std::vector<double> v;
@@ -791,7 +794,7 @@ void figure_eleven(Context& c) {
            "obstacle; line: mean, band: ±1 sd, over the approaches counted in the legend.");
 
   if (example_seed) {
-    for (const auto& m : {"proposed", "zhao"}) {
+    for (const auto& m : {"shoal", "zhao"}) {
       auto& a = example[m];
       std::vector<const AlphaTrace*> top;
       for (const auto& tr : a.traces) top.push_back(&tr);
@@ -841,7 +844,7 @@ void figure_eleven(Context& c) {
     d.paragraph("No case has Follow robots near the moving obstacle for at least 1 s under both methods, so no example "
                 "is drawn.");
   }
-  const auto pn = mean_sd(ma["proposed"].run_near_means), pf = mean_sd(ma["proposed"].run_far_means);
+  const auto pn = mean_sd(ma["shoal"].run_near_means), pf = mean_sd(ma["shoal"].run_far_means);
   const auto zn = mean_sd(ma["zhao"].run_near_means), zf = mean_sd(ma["zhao"].run_far_means);
   if (pn.n && zn.n) {
     const bool prop_up = pn.mean > pf.mean, zhao_down = zn.mean < zf.mean;

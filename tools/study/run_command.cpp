@@ -12,12 +12,12 @@ namespace shoal::study {
 int run_command(const RunCommandOptions& opt) {
   std::vector<RunSpec> plan;
   try {
-    const agent::AgentParams base = opt.params_file.empty() ? agent::AgentParams{} : agent::load_params(opt.params_file);
+    const auto base_of = method_params_from(opt.params_file);
     const auto overrides = parse_overrides(opt.sets);
-    apply_overrides(base, overrides);  // fail on a bad --set before generating anything
     const auto methods = parse_methods(opt.methods);
+    for (const auto m : methods) apply_overrides(base_of(m), overrides);  // fail on a bad --set before generating anything
     for (const auto& family : opt.families) {
-      add_runs(plan, generated_cases(family, opt.cases, opt.first_seed), methods, base, {overrides});
+      add_runs(plan, generated_cases(family, opt.cases, opt.first_seed), methods, base_of, {overrides});
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "shoal-study run: {}\n", e.what());

@@ -12,7 +12,7 @@ struct RunCommandOptions {
   std::vector<std::string> families{"moving"};
   int cases = 30;
   std::uint64_t first_seed = 1;
-  std::string methods = "proposed";
+  std::string methods = "shoal";
   std::filesystem::path out;
   int jobs = 1;
   std::string params_file;         ///< empty: built-in defaults

@@ -22,21 +22,38 @@ std::vector<StudyCase> generated_cases(const std::string& family, int count, std
   return out;
 }
 
+MethodParams method_params_from(const std::filesystem::path& params_file) {
+  return [params_file](agent::Method m) { return agent::load_method_params(m, params_file); };
+}
+
 void add_runs(std::vector<RunSpec>& plan, const std::vector<StudyCase>& cases, const std::vector<agent::Method>& methods,
-              const agent::AgentParams& base, const std::vector<std::vector<ParamOverride>>& variants) {
+              const MethodParams& base_of, const std::vector<std::vector<ParamOverride>>& variants) {
+  struct Variant {
+    std::string label;
+    agent::AgentParams params;
+    std::string sha;
+  };
   for (const auto& variant : variants) {
-    const auto effective = effective_overrides(base, variant);
-    const std::string label = overrides_label(effective);
-    const agent::AgentParams params = apply_overrides(base, effective);
-    const std::string sha = agent::params_sha256(params);
+    std::vector<Variant> per_method;
+    for (const auto m : methods) {
+      const agent::AgentParams base = base_of(m);
+      const auto effective = effective_overrides(base, variant);
+      Variant v{overrides_label(effective), apply_overrides(base, effective), {}};
+      if (const auto why = agent::method_params_conflict(m, v.params); !why.empty()) {
+        throw std::invalid_argument(fmt::format("{} with {}: {}", agent::to_string(m), v.label, why));
+      }
+      v.sha = agent::params_sha256(v.params);
+      per_method.push_back(std::move(v));
+    }
     for (const auto& c : cases) {
-      for (const auto m : methods) {
-        std::string leaf(agent::to_string(m));
-        if (!label.empty()) leaf += "+" + label;
+      for (std::size_t k = 0; k < methods.size(); ++k) {
+        const auto& v = per_method[k];
+        std::string leaf(agent::to_string(methods[k]));
+        if (!v.label.empty()) leaf += "+" + v.label;
         const std::filesystem::path dir = std::filesystem::path("runs") / c.name / leaf;
         bool known = false;
         for (const auto& r : plan) known = known || r.run_dir == dir;
-        if (!known) plan.push_back({c, m, label, params, sha, dir});
+        if (!known) plan.push_back({c, methods[k], v.label, v.params, v.sha, dir});
       }
     }
   }
@@ -61,7 +78,11 @@ void write_case_files(const std::filesystem::path& study_dir, const std::vector<
 
 std::vector<agent::Method> parse_methods(const std::string& list) {
   std::vector<agent::Method> out;
-  std::string names = list == "all" ? "proposed,fixed-ratio,zhao,novak,berlinger" : list;
+  std::string names = list;
+  if (list == "all") {
+    names.clear();
+    for (const auto m : agent::all_methods()) names += std::string(agent::to_string(m)) + ",";
+  }
   std::size_t start = 0;
   while (start <= names.size()) {
     const std::size_t comma = std::min(names.find(',', start), names.size());

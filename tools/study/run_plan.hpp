@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,7 @@ struct StudyCase {
 
 struct RunSpec {
   StudyCase scenario;
-  agent::Method method = agent::Method::Proposed;
+  agent::Method method = agent::Method::Shoal;
   std::string overrides;     ///< overrides_label() of the effective overrides ("" for none)
   agent::AgentParams params; ///< base parameters with the overrides applied
   std::string params_sha256;
@@ -35,16 +36,23 @@ struct RunSpec {
 /// @throws std::invalid_argument for an unknown family name
 std::vector<StudyCase> generated_cases(const std::string& family, int count, std::uint64_t first_seed = 1);
 
+/// The parameters each method starts from (before a variant's overrides).
+using MethodParams = std::function<agent::AgentParams(agent::Method)>;
+/// Each method's defaults, overridden by `params_file` when it is not empty.
+MethodParams method_params_from(const std::filesystem::path& params_file);
+
 /// Adds case x method x variant runs to `plan`; a run already in the plan
 /// (same run directory) is not added twice. Overrides that do not change
-/// `base` are dropped first, so "binn.A=15" with A = 15 is the default run.
+/// the method's base are dropped first, so "binn.A=15" with A = 15 is the
+/// default run.
+/// @throws std::invalid_argument when a method's parameters do not fit it
 void add_runs(std::vector<RunSpec>& plan, const std::vector<StudyCase>& cases, const std::vector<agent::Method>& methods,
-              const agent::AgentParams& base, const std::vector<std::vector<ParamOverride>>& variants);
+              const MethodParams& base_of, const std::vector<std::vector<ParamOverride>>& variants);
 
 /// Writes every case of the plan to <study>/cases/<name>.yaml (unchanged files are left alone).
 void write_case_files(const std::filesystem::path& study_dir, const std::vector<RunSpec>& plan);
 
-/// Parses "proposed,zhao" (or "all") into methods.
+/// Parses "paper,shoal,zhao" (or "all") into methods.
 /// @throws std::invalid_argument naming an unknown method
 std::vector<agent::Method> parse_methods(const std::string& list);
 

@@ -1,5 +1,6 @@
 // The self-adaptive ratio (eq. 25, Algorithm 1) and the speed map (eq. 26).
 #include "shoal/agent/adaptive_ratio.hpp"
+#include "shoal/agent/speed_law.hpp"
 
 #include <cmath>
 #include <random>

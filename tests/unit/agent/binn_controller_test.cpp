@@ -189,7 +189,7 @@ class LostFollower : public BinnControllerTest {
  protected:
   /// A Follow robot at (30.5, 30.5) that saw its Escape robot at (35.5, 30.5).
   BinnController following(bool remember) {
-    params_.remember_target = remember;
+    params_.rules.remember_target = remember;
     BinnController c = make();
     EXPECT_EQ(c.step(SensorViewBuilder().step(0).at(30.5, 30.5).robot(9, 35.5, 30.5, Mode::Escape, 1).build()).mode,
               Mode::Follow);
@@ -215,7 +215,7 @@ TEST_F(LostFollower, GivenItReachedTheRememberedPlace_WhenNobodyIsThere_ThenItSt
 class GoOnWhenLost : public BinnControllerTest, public ::testing::WithParamInterface<bool> {};
 
 TEST_P(GoOnWhenLost, GivenNobodyAtTheRememberedPlace_WhenTheRobotItFollowedWasMoving_ThenItGoesOnThatWayOnce) {
-  params_.go_on_when_lost = GetParam();
+  params_.rules.go_on_when_lost = GetParam();
   BinnController c = make();
   // robot 9 (Escape) seen twice, moving north at 1 m/s, then gone
   ASSERT_EQ(c.step(SensorViewBuilder().step(0).at(30.5, 30.5).robot(9, 33.5, 30.5, Mode::Escape, 1).build()).mode,
@@ -268,7 +268,7 @@ class CutOffFollower : public BinnControllerTest {
   /// 2) 6 m east and sees robot 6 (index 3, a peer) and robot 7 (index 4, one
   /// that follows it) to the west.
   BinnController following(bool search) {
-    params_.search_when_cut_off = search;
+    params_.rules.search_when_cut_off = search;
     BinnController c = make();
     const Command cmd = c.step(SensorViewBuilder()
                                    .step(0)
@@ -366,7 +366,7 @@ TEST_F(CutOffFollower, GivenItSearches_WhenItComesWithinRdOfTheRememberedPlace_T
 class CutOffFollowerPull : public CutOffFollower, public ::testing::WithParamInterface<bool> {};
 
 TEST_P(CutOffFollowerPull, GivenItSearchesWithAFollowerWithinRd_WhenAlphaHasFallen_ThenOnlyTheFullPullKeepsItOnItsWay) {
-  params_.full_memory_pull = GetParam();
+  params_.rules.full_memory_pull = GetParam();
   BinnController c = following(true);
   Command cmd;
   // robot 7 (index 4) 2 m north, within R_d: Algorithm 1 lowers alpha_A by U
@@ -395,7 +395,7 @@ class FollowRepulsion : public BinnControllerTest {
   /// A Follow robot (index 2) at (30.5, 30.5) whose Escape robot has gone out
   /// of sight, so it has no attraction target: its force is repulsion only.
   BinnController follow_robot_without_target() {
-    params_.remember_target = false;  // no memory of where the Escape robot was: repulsion only
+    params_.rules.remember_target = false;  // no memory of where the Escape robot was: repulsion only
     BinnController c = make();
     EXPECT_EQ(c.step(SensorViewBuilder().step(0).at(30.5, 30.5).robot(9, 30.5, 36.5, Mode::Escape, 1).build()).mode,
               Mode::Follow);
@@ -425,7 +425,7 @@ TEST_F(FollowRepulsion, GivenANeighbourWithinRd_WhenStepped_ThenTheRobotIsPushed
 }
 
 TEST_F(FollowRepulsion, GivenANeighbourNearerThanRobotObstacleDistance_WhenItIsABody_ThenTheRobotIsStillPushedAwayFromIt) {
-  params_.repulsion_bodies = true;
+  params_.rules.repulsion_bodies = true;
   for (const double d : {0.8, 1.0, 1.4}) {  // -E instead of +E: its neighbour neurons are inhibited
     BinnController c = follow_robot_without_target();
     const Command cmd = with_neighbour_at(c, d, 0.0);
@@ -446,10 +446,10 @@ TEST_F(FollowRepulsion, GivenACrowd_WhenTheNearestIsABodyOrASource_ThenOnlyAsASo
                          .robot(6, 30.5, 32.6, Mode::Align)
                          .robot(7, 30.5, 28.4, Mode::Align)
                          .build();
-  params_.repulsion_bodies = false;  // eq. (13) as written: +E at every neighbour within R_d
+  params_.rules.repulsion_bodies = false;  // eq. (13) as written: +E at every neighbour within R_d
   BinnController source = follow_robot_without_target();
   EXPECT_GT(alignment(source.step(crowd).heading, -1.0, 0.0), 0.9);  // straight at robot 3, 2 m west
-  params_.repulsion_bodies = true;
+  params_.rules.repulsion_bodies = true;
   BinnController body = follow_robot_without_target();
   EXPECT_LT(alignment(body.step(crowd).heading, -1.0, 0.0), 0.0);  // into the gap north-east
 }

@@ -19,7 +19,4 @@ struct RatioInputs {
 double next_alpha_attraction(RatioRule rule, double alpha_A, const RatioInputs& in, double desired_distance,
                              double stride, double fixed_alpha_A);
 
-/// eq. (26): v = atan(|F|) * 2/pi * V_max, in [0, V_max).
-double speed_from_force(double force_magnitude, double max_speed);
-
 }  // namespace shoal::agent

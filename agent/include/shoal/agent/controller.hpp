@@ -4,6 +4,7 @@
 // remembered threats) and nothing else; it never sees transport types.
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string_view>
@@ -37,12 +38,32 @@ class Controller {
   virtual DebugSnapshot debug() const { return {}; }
 };
 
-enum class Method { Proposed, FixedRatio, Zhao, Novak, Berlinger };
+/// The methods --method names. `paper` is the paper's method as written (every
+/// shoal rule off, paper_params()); `shoal` is the same controller with
+/// shoal's rules (ShoalRules). fixed-ratio and zhao are shoal's controller
+/// with the ratio rule replaced (the ablation of Sec. IV-D-1; Zhao et al.
+/// 2018's distance-only ratio); novak and berlinger are the baselines.
+enum class Method { Paper, Shoal, FixedRatio, Zhao, Novak, Berlinger };
 
+/// The method named `name`; "proposed" (what the paper proposes) is `paper`.
 std::optional<Method> method_from_string(std::string_view name);
 std::string_view to_string(Method m);
 /// Names accepted by --method, for help texts.
 std::string_view method_names();
+/// Every method, in the order of method_names().
+std::vector<Method> all_methods();
+
+/// The parameters a method runs with when no file or override says otherwise.
+AgentParams default_params(Method method);
+/// Why `params` do not fit `method` (empty when they do): `paper` runs with
+/// every shoal rule off, so a params file that switches one on is refused
+/// rather than reported under the paper's name.
+std::string method_params_conflict(Method method, const AgentParams& params);
+
+/// The parameters `method` runs with: default_params(method), overridden by
+/// `file` when it is not empty.
+/// @throws ParamsError on a bad file, or when the result does not fit the method
+AgentParams load_method_params(Method method, const std::filesystem::path& file);
 
 std::unique_ptr<Controller> make_controller(Method method, const AgentParams& params);
 

@@ -8,7 +8,8 @@
 //                     it the leader: only the first robot to detect a threat
 //                     is aware of it and leads (Fig. 2);
 //   Escape -> Follow  the hand-off: when it sees a neighbour switch from
-//                     Follow to Escape while it senses no threat itself.
+//                     Follow to Escape (with rules.handoff_needs_no_threat:
+//                     only while it senses no threat itself).
 // Everything here is observable by the robot's own sensors.
 
 #include "shoal/contract/mode.hpp"
@@ -23,6 +24,7 @@ struct ModeInputs {
   bool sees_new_escape = false;     ///< a neighbour showed Follow last step and Escape now
 };
 
-Mode next_mode(Mode current, const ModeInputs& in);
+/// @param handoff_needs_no_threat rules.handoff_needs_no_threat
+Mode next_mode(Mode current, const ModeInputs& in, bool handoff_needs_no_threat = true);
 
 }  // namespace shoal::agent

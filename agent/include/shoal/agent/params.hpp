@@ -6,6 +6,7 @@
 #include <string>
 
 #include "shoal/agent/baseline_params.hpp"
+#include "shoal/agent/shoal_rules.hpp"
 
 namespace shoal::agent {
 
@@ -32,6 +33,10 @@ struct ForceParams {
   double desired_distance = 3.0; ///< R_d [m] (paper)
   double safe_distance = 35.0;   ///< d_s [m]: F_RT acts while the threat is nearer (open)
   double robot_obstacle_distance = 1.5;  ///< other robots this near are obstacles (-E) on the robot's own maps [m] (open)
+  double escape_distance_per_robot = 0.5;  ///< rules.escape_distance_grows: d_s grows this much per robot seen beyond the first [m] (shoal)
+  double safe_ground_wall_margin = 8.0;    ///< rules.escape_to_safe_ground: safe ground keeps this far from the walls [m] (shoal)
+  double safe_ground_reach_fraction = 0.9; ///< rules.escape_to_safe_ground: share of the farthest reachable distance when d_s is out of reach (shoal)
+  int safe_ground_settle_iterations = 200; ///< rules.escape_to_safe_ground: extra integration steps of the arena map on the first Escape step (shoal)
 };
 
 /// Self-adaptive ratio, eq. (25) and Algorithm 1.
@@ -52,36 +57,16 @@ struct AgentParams {
   double max_speed = 1.4;        ///< V_max in eq. (26) [m/s] (paper)
   double sensing_range = 8.0;    ///< R_s of the robot's own sensors, as the robot knows it [m] (paper)
   AlignBehaviour align = AlignBehaviour::Hold;
-  /// A Follow robot that loses sight of every robot it follows heads for
-  /// where it last saw one, until it sees one again or gets there (open).
-  bool remember_target = true;
-  /// With remember_target: a Follow robot that no longer sees a robot with an
-  /// index lower than its own (its index would rise) is cut off from whom it
-  /// followed: it heads for where it last saw one until it is within R_d of
-  /// the place or sees a robot with an index lower than its own was; with only
-  /// higher indices in sight it also keeps its index (open).
-  bool search_when_cut_off = true;
-  /// With remember_target: the pull toward a remembered place is C_A at full
-  /// weight, not alpha_A * C_A. Algorithm 1 weighs attraction to neighbours
-  /// against repulsion from them; a remembered place is no neighbour, and a
-  /// follower close behind would otherwise cancel the pull (open).
-  bool full_memory_pull = true;
-  /// With remember_target: a Follow robot that reaches the remembered place
-  /// and sees nobody to follow goes on once, R_s further, the way the robot it
-  /// followed was moving when it last saw it (its velocity from successive
-  /// sightings), before it counts itself lost (open).
-  bool go_on_when_lost = true;
-  /// The Escape robot's command neuron is never the neuron it came from while
-  /// eq. (14) has another candidate: two neighbouring neurons that are each
-  /// other's lowest would hold it between them (open).
-  bool escape_no_return = true;
-  /// Robots nearer than forces.robot_obstacle_distance are bodies (-E) on a
-  /// Follow robot's repulsion map too, as on its attraction map and the
-  /// Escape robot's map, instead of eq. (13)'s +E sources (open).
-  bool repulsion_bodies = true;
+  ShoalRules rules;  ///< shoal's rules, each one switch; all off in the paper's method
   double threat_memory_merge = 1.0;  ///< sensed threats nearer than this to a remembered one are the same [m] (open)
   NovakParams novak;          ///< baseline "novak" (baseline_params.hpp)
   BerlingerParams berlinger;  ///< baseline "berlinger" (baseline_params.hpp)
 };
+
+/// The paper's method as written: every shoal rule off, and the open choices
+/// read literally: Avr(i) over every robot in range (Algorithm 1), no robot
+/// is an obstacle on a robot's own maps (eq. 10, 13 name robots only as +E
+/// sources). The numeric parameters the paper gives keep their values.
+AgentParams paper_params();
 
 }  // namespace shoal::agent

@@ -27,10 +27,11 @@ class ParamsError : public std::runtime_error {
   std::string reason_;
 };
 
-/// Parses YAML text; keys absent from the text keep their defaults.
+/// Parses YAML text; keys absent from the text keep their values in `base`
+/// (the method's defaults: default_params() in controller.hpp).
 /// @throws ParamsError on syntax errors, unknown keys, wrong types, bad ranges
-AgentParams parse_params(std::string_view yaml_text, std::string_view source_name);
-AgentParams load_params(const std::filesystem::path& file);
+AgentParams parse_params(std::string_view yaml_text, std::string_view source_name, const AgentParams& base = {});
+AgentParams load_params(const std::filesystem::path& file, const AgentParams& base = {});
 
 /// Checks every value against its allowed range.
 /// @throws ParamsError naming the field and the range

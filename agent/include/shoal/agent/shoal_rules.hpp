@@ -1,0 +1,93 @@
+#pragma once
+// shoal's own rules: choices the paper does not make, each one switch. The
+// paper's method as written ("paper") runs with every rule off; shoal's method
+// ("shoal") with the defaults below. docs/algorithm.md gives each rule the
+// measurement that justifies it.
+
+namespace shoal::agent {
+
+struct ShoalRules {
+  /// A Follow robot that loses sight of every robot it follows heads for
+  /// where it last saw one, until it sees one again or gets there.
+  bool remember_target = true;
+  /// With remember_target: a Follow robot that no longer sees a robot with an
+  /// index lower than its own is cut off from whom it followed: it heads for
+  /// where it last saw one until it is within R_d of the place or sees a
+  /// robot with an index lower than its own was; with only higher indices in
+  /// sight it also keeps its index.
+  bool search_when_cut_off = true;
+  /// With remember_target: the pull toward a remembered place is C_A at full
+  /// weight, not alpha_A * C_A (Algorithm 1 weighs attraction to neighbours
+  /// against repulsion from them; a remembered place is no neighbour).
+  bool full_memory_pull = true;
+  /// With remember_target: a follower that reaches the remembered place and
+  /// sees nobody goes on once, R_s further, the way the robot it followed was
+  /// moving when last seen, before it counts itself lost.
+  bool go_on_when_lost = true;
+  /// The Escape robot's command neuron is never the neuron it came from while
+  /// eq. (14) has another candidate.
+  bool escape_no_return = true;
+  /// Robots nearer than forces.robot_obstacle_distance are bodies (-E) on a
+  /// Follow robot's repulsion map too, instead of eq. (13)'s +E sources.
+  bool repulsion_bodies = true;
+  /// The Escape -> Follow hand-off happens only while the Escape robot senses
+  /// no threat itself (the paper: whenever it sees a neighbour turn Escape).
+  bool handoff_needs_no_threat = true;
+  /// A Follow robot turns Escape only for a threat that appears within its
+  /// range (ThreatAppearance); the paper's "detects a new threat" read
+  /// literally is any threat the robot does not remember yet.
+  bool new_threat_in_range_only = true;
+  /// A neuron with negative external input (an obstacle) is never a command
+  /// neuron; the paper relies on its negative activity alone.
+  bool skip_obstacle_cells = true;
+  /// eq. (14) with no non-negative candidate (every free neighbour inhibited)
+  /// takes the least inhibited free neighbour instead of no force.
+  bool inhibited_fallback = true;
+  /// The obstacle term sum [x_l]- of eq. (25) is read from a map of the
+  /// obstacles and walls alone: robot bodies (robot_obstacle_distance) on
+  /// the attraction map would otherwise count as obstacles and drive alpha_A
+  /// up in a crowd, against the rule's intent.
+  bool inhibition_without_bodies = false;
+  /// The Escape robot climbs towards safe ground (SafeGround: cells beyond
+  /// the escape distance from every threat it remembers and away from the
+  /// arena walls, as +E on its arena map) instead of descending the threats'
+  /// activity alone, whose lowest values lie at walls and in corners.
+  bool escape_to_safe_ground = false;
+  /// The Escape robot's escape distance grows with the swarm it has seen
+  /// (forces.safe_distance + escape_distance_per_robot per robot beyond the
+  /// first): a longer swarm needs its head further away.
+  bool escape_distance_grows = false;
+
+  /// Every rule off: the paper's method as written.
+  static ShoalRules none();
+};
+
+
+/// Each rule's name in params.yaml (group `rules`) and its switch.
+struct RuleSwitch {
+  const char* name;
+  bool ShoalRules::*member;
+};
+inline constexpr RuleSwitch kRuleSwitches[] = {
+    {"remember_target", &ShoalRules::remember_target},
+    {"search_when_cut_off", &ShoalRules::search_when_cut_off},
+    {"full_memory_pull", &ShoalRules::full_memory_pull},
+    {"go_on_when_lost", &ShoalRules::go_on_when_lost},
+    {"escape_no_return", &ShoalRules::escape_no_return},
+    {"repulsion_bodies", &ShoalRules::repulsion_bodies},
+    {"handoff_needs_no_threat", &ShoalRules::handoff_needs_no_threat},
+    {"new_threat_in_range_only", &ShoalRules::new_threat_in_range_only},
+    {"skip_obstacle_cells", &ShoalRules::skip_obstacle_cells},
+    {"inhibited_fallback", &ShoalRules::inhibited_fallback},
+    {"inhibition_without_bodies", &ShoalRules::inhibition_without_bodies},
+    {"escape_to_safe_ground", &ShoalRules::escape_to_safe_ground},
+    {"escape_distance_grows", &ShoalRules::escape_distance_grows},
+};
+
+inline ShoalRules ShoalRules::none() {
+  ShoalRules r;
+  for (const auto& s : kRuleSwitches) r.*s.member = false;
+  return r;
+}
+
+}  // namespace shoal::agent

@@ -1,0 +1,244 @@
+// The methods `paper` and `shoal`, and each of shoal's rules switched on and
+// off alone: every switch changes what it says it changes.
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "sensor_view_builder.hpp"
+#include "shoal/agent/binn_controller.hpp"
+#include "shoal/agent/command_neuron.hpp"
+#include "shoal/agent/controller.hpp"
+#include "shoal/agent/mode_machine.hpp"
+#include "shoal/agent/mode_observer.hpp"
+#include "shoal/agent/params_io.hpp"
+#include "shoal/agent/safe_ground.hpp"
+#include "shoal/agent/speed_law.hpp"
+
+namespace shoal::agent {
+namespace {
+
+using test::SensorViewBuilder;
+
+const std::filesystem::path kParamsDir = std::filesystem::path(SHOAL_SOURCE_DIR) / "deploy/params";
+
+// ---- the methods -------------------------------------------------------------
+
+TEST(Methods, GivenTheNameProposed_WhenParsed_ThenItIsThePapersMethod) {
+  EXPECT_EQ(method_from_string("proposed"), Method::Paper);
+  EXPECT_EQ(method_from_string("paper"), Method::Paper);
+  EXPECT_EQ(method_from_string("shoal"), Method::Shoal);
+  EXPECT_EQ(to_string(Method::Paper), "paper");
+  EXPECT_EQ(all_methods().size(), 6u);
+}
+
+TEST(Methods, GivenThePapersDefaults_WhenRead_ThenEveryRuleIsOffAndTheReadingsAreLiteral) {
+  const AgentParams p = default_params(Method::Paper);
+  for (const auto& s : kRuleSwitches) EXPECT_FALSE(p.rules.*s.member) << s.name;
+  EXPECT_EQ(p.forces.robot_obstacle_distance, 0.0);
+  EXPECT_EQ(p.adaptive.average_over, 0);
+  EXPECT_EQ(p.binn.A, 15.0);  // the paper's own numbers stay
+  EXPECT_TRUE(method_params_conflict(Method::Paper, p).empty());
+}
+
+TEST(Methods, GivenShoalsDefaults_WhenRunAsThePaper_ThenTheConflictNamesARule) {
+  const std::string why = method_params_conflict(Method::Paper, AgentParams{});
+  EXPECT_NE(why.find("rules."), std::string::npos) << why;
+  EXPECT_TRUE(method_params_conflict(Method::Shoal, AgentParams{}).empty());
+  EXPECT_THROW(load_method_params(Method::Paper, kParamsDir / "default.yaml"), ParamsError);
+}
+
+TEST(Methods, GivenPaperYaml_WhenLoadedOverShoalsDefaults_ThenItIsThePapersMethod) {
+  EXPECT_EQ(to_canonical_yaml(load_params(kParamsDir / "paper.yaml")), to_canonical_yaml(paper_params()));
+  EXPECT_EQ(to_canonical_yaml(load_method_params(Method::Paper, {})), to_canonical_yaml(paper_params()));
+  EXPECT_NO_THROW(load_method_params(Method::Paper, kParamsDir / "paper.yaml"));
+}
+
+TEST(Methods, GivenAnOldTopLevelRuleKey_WhenParsed_ThenTheErrorPointsToTheRulesGroup) {
+  try {
+    parse_params("remember_target: false\n", "old.yaml");
+    FAIL() << "accepted";
+  } catch (const ParamsError& e) {
+    EXPECT_NE(std::string(e.what()).find("rules.remember_target"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("old.yaml:1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Methods, GivenEveryRule_WhenSetInAFile_ThenItIsReadUnderRules) {
+  for (const auto& s : kRuleSwitches) {
+    const AgentParams p = parse_params(std::string("rules:\n  ") + s.name + ": false\n", "r.yaml");
+    EXPECT_FALSE(p.rules.*s.member) << s.name;
+  }
+}
+
+// ---- handoff_needs_no_threat ---------------------------------------------------
+
+TEST(HandoffRule, GivenAnEscapeRobotSensingAThreatAndSeeingANewEscape_WhenTheRuleIsOff_ThenItHandsOver) {
+  ModeInputs in;
+  in.senses_threat = true;
+  in.sees_new_escape = true;
+  EXPECT_EQ(next_mode(Mode::Escape, in, true), Mode::Escape);
+  EXPECT_EQ(next_mode(Mode::Escape, in, false), Mode::Follow);
+  in.senses_threat = false;
+  EXPECT_EQ(next_mode(Mode::Escape, in, true), Mode::Follow);
+}
+
+// ---- new_threat_in_range_only ---------------------------------------------------
+
+TEST(NewThreatRule, GivenAFollowerWalkingUpToAThreatThatWasThere_WhenTheRuleIsOn_ThenItIsNoNewThreat) {
+  for (const bool in_range_only : {true, false}) {
+    ModeObserver obs(8.0, 1.0, in_range_only);
+    obs.observe(SensorViewBuilder().step(0).at(10.0, 10.0).build());
+    // the threat at (19, 10) was 9 m away (out of range); now the robot is 7 m from it
+    const ModeInputs in = obs.observe(SensorViewBuilder().step(1).at(12.0, 10.0).threat(19.0, 10.0).build());
+    EXPECT_TRUE(in.senses_threat);
+    EXPECT_EQ(in.senses_new_threat, !in_range_only) << in_range_only;
+  }
+}
+
+TEST(NewThreatRule, GivenAThreatAppearingWithinRange_WhenEitherReading_ThenItIsNew) {
+  for (const bool in_range_only : {true, false}) {
+    ModeObserver obs(8.0, 1.0, in_range_only);
+    obs.observe(SensorViewBuilder().step(0).at(10.0, 10.0).build());
+    EXPECT_TRUE(obs.observe(SensorViewBuilder().step(1).at(10.0, 10.0).threat(14.0, 10.0).build()).senses_new_threat);
+  }
+}
+
+// ---- skip_obstacle_cells and inhibited_fallback -------------------------------------
+
+ShuntingGrid walled_in_grid() {
+  // every neighbour of the centre (1,1) is an obstacle, so every one is negative
+  ShuntingGrid g(3, 3, ShuntingParams{});
+  for (int ix = 0; ix < 3; ++ix)
+    for (int iy = 0; iy < 3; ++iy)
+      if (ix != 1 || iy != 1) g.set_input(ix, iy, -70.0);
+  g.integrate(0.01, 50);
+  return g;
+}
+
+TEST(CommandRules, GivenEveryNeighbourAnObstacle_WhenObstacleCellsAreSkipped_ThenThereIsNoCommandNeuron) {
+  const ShuntingGrid g = walled_in_grid();
+  EXPECT_FALSE(attraction_command(g, Cell{1, 1}, CommandRules{true, true}).has_value());
+  EXPECT_TRUE(attraction_command(g, Cell{1, 1}, CommandRules{false, true}).has_value());
+}
+
+TEST(CommandRules, GivenEveryNeighbourNegative_WhenTheFallbackIsOff_ThenRepulsionHasNoCommandNeuron) {
+  const ShuntingGrid g = walled_in_grid();
+  EXPECT_FALSE(repulsion_command(g, Cell{1, 1}, std::nullopt, CommandRules{false, false}).has_value());
+  EXPECT_TRUE(repulsion_command(g, Cell{1, 1}, std::nullopt, CommandRules{false, true}).has_value());
+}
+
+// ---- inhibition_without_bodies -------------------------------------------------------
+
+TEST(InhibitionRule, GivenThreeNeighboursWithinTheBodyDistanceAndNoObstacle_WhenBodiesAreNotCounted_ThenAlphaFalls) {
+  // Three neighbours 1.4 m away, inside R_d: Avr(i) < R_d, so Algorithm 1
+  // should lower alpha_A. Counted as bodies on the attraction map they add
+  // sum [x_l]- and drive it up instead.
+  for (const bool without_bodies : {false, true}) {
+    AgentParams p;
+    p.rules.inhibition_without_bodies = without_bodies;
+    BinnController c(p, RatioRule::Neurodynamic);
+    double alpha = 0.5;
+    for (int k = 0; k < 10; ++k) {
+      const auto v = SensorViewBuilder()
+                         .step(k)
+                         .at(30.5, 30.5)
+                         .robot(2, 31.9, 30.5, Mode::Escape, 1)
+                         .robot(3, 30.5, 31.9, Mode::Follow, 2)
+                         .robot(4, 29.1, 30.5, Mode::Follow, 2)
+                         .build();
+      alpha = c.step(v).alpha_attraction;
+    }
+    if (without_bodies) {
+      EXPECT_LT(alpha, 0.5);
+    } else {
+      EXPECT_GT(alpha, 0.5);
+    }
+  }
+}
+
+// ---- escape_distance_grows -------------------------------------------------------------
+
+TEST(EscapeDistanceRule, GivenAnEscapeRobotThatHasSeenFiveRobots_WhenTheRuleIsOn_ThenItsEscapeDistanceGrew) {
+  for (const bool grows : {false, true}) {
+    AgentParams p;
+    p.rules.escape_distance_grows = grows;
+    BinnController c(p, RatioRule::Neurodynamic);
+    auto b = SensorViewBuilder().step(0).at(20.5, 20.5).threat(15.0, 15.0);
+    for (std::uint32_t id = 2; id <= 6; ++id) b.robot(id, 20.5 + id, 22.5);
+    c.step(b.build());
+    const double want = p.forces.safe_distance + (grows ? 4 * p.forces.escape_distance_per_robot : 0.0);
+    EXPECT_DOUBLE_EQ(c.escape_distance(), want);
+  }
+}
+
+// ---- escape_to_safe_ground -------------------------------------------------------------
+
+TEST(SafeGround, GivenACornerThreat_WhenComputed_ThenEverySafeCellIsFarFromTheThreatAndTheWalls) {
+  const Arena arena{70.0, 70.0};
+  const NeuralMap map = NeuralMap::covering(arena, ShuntingParams{});
+  SafeGround sg;
+  const std::vector<SensedThreat> threats{{15.0, 15.0}};
+  sg.update(map, arena, threats, SafeGroundParams{35.0, 8.0, 0.9});
+  ASSERT_FALSE(sg.cells().empty());
+  EXPECT_DOUBLE_EQ(sg.distance(), 35.0);
+  for (const Cell& c : sg.cells()) {
+    const auto p = map.position(c);
+    EXPECT_GE(std::hypot(p.x() - 15.0, p.y() - 15.0), 35.0);
+    EXPECT_GE(std::min({p.x(), 70.0 - p.x(), p.y(), 70.0 - p.y()}), 8.0);
+  }
+  EXPECT_TRUE(sg.contains(60.0, 60.0));
+  EXPECT_FALSE(sg.contains(66.0, 60.0));  // beside the wall
+  EXPECT_FALSE(sg.contains(30.0, 30.0));  // too near the threat
+}
+
+TEST(SafeGround, GivenACentreThreatInASmallArena_WhenTheWantedDistanceIsOutOfReach_ThenItShrinksToWhatTheArenaGives) {
+  const Arena arena{50.0, 50.0};
+  const NeuralMap map = NeuralMap::covering(arena, ShuntingParams{});
+  SafeGround sg;
+  const std::vector<SensedThreat> threats{{25.0, 25.0}};
+  sg.update(map, arena, threats, SafeGroundParams{35.0, 8.0, 0.9});
+  // the farthest wall-clear cell centre is (8.5, 8.5) or alike: 16.5 sqrt(2) m
+  EXPECT_NEAR(sg.distance(), 0.9 * 16.5 * std::sqrt(2.0), 1e-9);
+  EXPECT_FALSE(sg.cells().empty());
+}
+
+/// Runs one Escape robot alone from (x, y) with a threat at (tx, ty) in a
+/// w x h arena, moving it by its own commands; @return where it ends.
+Eigen::Vector2d run_escape(bool safe_ground, double w, double h, double x, double y, double tx, double ty,
+                           int steps, bool* stopped = nullptr) {
+  AgentParams p;
+  p.rules.escape_to_safe_ground = safe_ground;
+  BinnController c(p, RatioRule::Neurodynamic);
+  double speed = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    const auto cmd = c.step(SensorViewBuilder().step(k).arena(w, h).at(x, y).threat(tx, ty).build());
+    x = std::clamp(x + cmd.speed * 0.1 * std::cos(cmd.heading), 0.0, w);
+    y = std::clamp(y + cmd.speed * 0.1 * std::sin(cmd.heading), 0.0, h);
+    speed = cmd.speed;
+  }
+  if (stopped != nullptr) *stopped = speed == 0.0;
+  return {x, y};
+}
+
+TEST(SafeGroundRule, GivenAThreatBetweenTheRobotAndTheArenaCentre_WhenItEscapes_ThenItReachesSafeGroundAwayFromTheWall) {
+  // threat at (35, 12), robot at (35, 6) between it and the south wall: greedy
+  // descent from the threat runs into the wall; climbing to safe ground goes round.
+  bool stopped = false;
+  const Eigen::Vector2d end = run_escape(true, 70.0, 70.0, 35.0, 6.0, 35.0, 12.0, 1500, &stopped);
+  EXPECT_TRUE(stopped);
+  EXPECT_GE(std::hypot(end.x() - 35.0, end.y() - 12.0), 35.0 - 1e-9) << end.transpose();
+  EXPECT_GE(std::min({end.x(), 70.0 - end.x(), end.y(), 70.0 - end.y()}), 8.0 - 1e-9) << end.transpose();
+  const Eigen::Vector2d greedy = run_escape(false, 70.0, 70.0, 35.0, 6.0, 35.0, 12.0, 1500);
+  EXPECT_LT(std::min({greedy.x(), 70.0 - greedy.x(), greedy.y(), 70.0 - greedy.y()}), 8.0) << greedy.transpose();
+}
+
+TEST(SafeGroundRule, GivenACornerThreat_WhenItEscapes_ThenItStopsOnSafeGround) {
+  bool stopped = false;
+  const Eigen::Vector2d end = run_escape(true, 70.0, 70.0, 20.0, 20.0, 15.0, 15.0, 1500, &stopped);
+  EXPECT_TRUE(stopped);
+  EXPECT_GE(std::hypot(end.x() - 15.0, end.y() - 15.0), 35.0 - 1e-9) << end.transpose();
+}
+
+}  // namespace
+}  // namespace shoal::agent
