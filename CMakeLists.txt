@@ -37,6 +37,7 @@ add_subdirectory(agent)
 add_subdirectory(world)
 add_subdirectory(observer)
 add_subdirectory(tools)
+add_subdirectory(tests/rigs)
 
 if(SHOAL_BUILD_TESTS)
   enable_testing()

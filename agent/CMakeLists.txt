@@ -21,7 +21,7 @@ target_include_directories(shoal_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_compile_features(shoal_agent PUBLIC cxx_std_20)
 target_link_libraries(shoal_agent
   PUBLIC shoal::contract Eigen3::Eigen
-  PRIVATE shoal::cli yaml-cpp OpenSSL::Crypto fmt::fmt)
+  PRIVATE yaml-cpp OpenSSL::Crypto fmt::fmt)
 shoal_warnings(shoal_agent)
 
 if(SHOAL_BUILD_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)

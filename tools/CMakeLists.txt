@@ -1,5 +1,7 @@
-# Composition roots that link several libraries (DESIGN.md section 3).
-set(SHOAL_TOOLS sim binn study plot audit bench fuzz dds_harness secure_probe fault_agent
+# The product's programs, composition roots that link several libraries: the
+# in-process simulator, the BINN inspector, the studies, the pictures and the
+# benchmarks. The test rigs are in tests/rigs.
+set(SHOAL_TOOLS sim binn study plot bench
     CACHE STRING "Tool folders to build (those that exist)")
 foreach(tool ${SHOAL_TOOLS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)

@@ -8,7 +8,7 @@ add_library(shoal_world
 add_library(shoal::world ALIAS shoal_world)
 target_include_directories(shoal_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(shoal_world PUBLIC cxx_std_20)
-target_link_libraries(shoal_world PUBLIC shoal::contract PRIVATE shoal::cli yaml-cpp fmt::fmt)
+target_link_libraries(shoal_world PUBLIC shoal::contract PRIVATE shoal::cli_support yaml-cpp fmt::fmt)
 shoal_warnings(shoal_world)
 
 if(SHOAL_BUILD_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)

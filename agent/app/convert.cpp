@@ -1,4 +1,4 @@
-#include "convert.hpp"
+#include "shoal/agent_app/convert.hpp"
 
 #include "shoal/dds/wire_enums.hpp"
 

@@ -15,7 +15,7 @@
 
 #include <fmt/format.h>
 
-#include "shoal/cli/input_text.hpp"
+#include "shoal/contract/input_text.hpp"
 
 namespace shoal::agent {
 namespace {

@@ -15,9 +15,9 @@
 #include <variant>
 #include <vector>
 
-#include "convert.hpp"
 #include "shoal/dds/participant.hpp"
 #include "shoal/observer/run_writer.hpp"
+#include "shoal/observer_app/convert.hpp"
 
 namespace shoal::observer_app {
 

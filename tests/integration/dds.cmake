@@ -14,20 +14,4 @@ shoal_shell_test(dds_interrupt dds/interrupt.sh LABELS dds TIMEOUT 120)
 shoal_shell_test(dds_lost_agent dds/lost_agent.sh LABELS dds TIMEOUT 180)
 shoal_shell_test(dds_late_observer dds/late_observer.sh LABELS dds TIMEOUT 180)
 
-# Unit tests of the DDS runtime, beside the code they test: wire round trips
-# through the generated CDR support, the --secure properties, the world's
-# mailbox, the audit's rules.
-add_executable(shoal_dds_tests
-  ${PROJECT_SOURCE_DIR}/idl/dds/test/wire_roundtrip_test.cpp
-  ${PROJECT_SOURCE_DIR}/idl/dds/test/security_test.cpp
-  ${PROJECT_SOURCE_DIR}/agent/app/convert.cpp
-  ${PROJECT_SOURCE_DIR}/world/app/convert.cpp
-  ${PROJECT_SOURCE_DIR}/observer/app/convert.cpp
-  ${PROJECT_SOURCE_DIR}/world/app/agent_inbox.cpp
-  ${PROJECT_SOURCE_DIR}/world/app/agent_inbox_test.cpp
-  ${PROJECT_SOURCE_DIR}/tools/audit/audit_rules_test.cpp)
-target_link_libraries(shoal_dds_tests PRIVATE
-  shoal::dds shoal::wire shoal::agent shoal::observer shoal_audit_rules GTest::gtest GTest::gtest_main)
-shoal_warnings(shoal_dds_tests)
-gtest_discover_tests(shoal_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;dds")
 shoal_shell_test(dds_cleanup_on_failure dds/cleanup_on_failure.sh LABELS dds TIMEOUT 180)

@@ -25,7 +25,7 @@ shoal_shell_test(faults_late_start faults/late_start.sh LABELS faults TIMEOUT 30
 shoal_shell_test(faults_hostile_commands faults/hostile_commands.sh LABELS faults TIMEOUT 600)
 
 if(TARGET shoal_fault_plan)
-  add_executable(shoal_fault_agent_tests ${PROJECT_SOURCE_DIR}/tools/fault_agent/fault_plan_test.cpp)
+  add_executable(shoal_fault_agent_tests ${PROJECT_SOURCE_DIR}/tests/rigs/fault_agent/fault_plan_test.cpp)
   target_link_libraries(shoal_fault_agent_tests PRIVATE shoal_fault_plan GTest::gtest GTest::gtest_main)
   shoal_warnings(shoal_fault_agent_tests)
   gtest_discover_tests(shoal_fault_agent_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;faults")

@@ -3,16 +3,18 @@
 #   shoal_world_tests      shoal::world   (scenarios, placement, kinematics, sensing)
 #   shoal_observer_tests   shoal::observer (metrics, run directory)
 #   shoal_sim_runner_tests shoal::sim_runner (determinism of the in-process runner)
+#   shoal_dds_tests        shoal::dds_runtime and the processes' wire conversions
 # Tests that read files of the source tree get its path as SHOAL_SOURCE_DIR.
 
 function(shoal_unit_test target)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${target} ${T_SOURCES})
   target_link_libraries(${target} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE SHOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   shoal_warnings(${target})
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
+  set(labels unit ${T_LABELS})
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
 endfunction()
 
 shoal_unit_test(shoal_agent_tests
@@ -50,6 +52,22 @@ shoal_unit_test(shoal_sim_runner_tests
   SOURCES
     observer/sim_determinism_test.cpp
   LIBS shoal::sim_runner shoal::world)
+
+# The DDS runtime: wire round trips through the generated CDR support, the
+# --secure properties; and, beside the code they test, the world's mailbox and
+# the audit rig's rules.
+if(SHOAL_BUILD_DDS)
+  shoal_unit_test(shoal_dds_tests
+    SOURCES
+      dds/wire_roundtrip_test.cpp
+      dds/security_test.cpp
+      ${PROJECT_SOURCE_DIR}/world/app/agent_inbox.cpp
+      ${PROJECT_SOURCE_DIR}/world/app/agent_inbox_test.cpp
+      ${PROJECT_SOURCE_DIR}/tests/rigs/audit/audit_rules_test.cpp
+    LIBS shoal::dds_runtime shoal::contract_wire shoal::agent_wire_convert shoal::world_wire_convert
+         shoal::observer_wire_convert shoal_audit_rules
+    LABELS dds)
+endif()
 
 # Tests owned by others that need sources the lead adds to the libraries
 # later: each joins its executable once its file exists AND the library

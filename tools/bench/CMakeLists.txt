@@ -25,6 +25,6 @@ shoal_warnings(shoal-bench-binn)
 
 if(SHOAL_BUILD_DDS)
   add_executable(shoal-bench-sizes wire_sizes.cpp)
-  target_link_libraries(shoal-bench-sizes PRIVATE shoal::agent shoal::world shoal::wire CLI11::CLI11)
+  target_link_libraries(shoal-bench-sizes PRIVATE shoal::agent shoal::world shoal::contract_wire CLI11::CLI11)
   shoal_warnings(shoal-bench-sizes)
 endif()

@@ -1,3 +1,3 @@
 add_executable(shoal-binn main.cpp landscape_svg.cpp)
-target_link_libraries(shoal-binn PRIVATE shoal::agent shoal::cli yaml-cpp fmt::fmt)
+target_link_libraries(shoal-binn PRIVATE shoal::agent shoal::cli_support yaml-cpp fmt::fmt)
 shoal_warnings(shoal-binn)

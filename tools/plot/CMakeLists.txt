@@ -10,7 +10,7 @@ if(NOT _plot_observer_sources)
 endif()
 
 add_executable(shoal-plot main.cpp plot_command.cpp)
-target_link_libraries(shoal-plot PRIVATE shoal::observer shoal::cli spdlog::spdlog)
+target_link_libraries(shoal-plot PRIVATE shoal::observer shoal::cli_support spdlog::spdlog)
 shoal_warnings(shoal-plot)
 
 # shoal-plot-fixture: a scripted run directory for the viz tests (no simulator needed).
@@ -19,5 +19,5 @@ target_include_directories(shoal_plot_fixture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(shoal_plot_fixture PUBLIC shoal::observer PRIVATE nlohmann_json::nlohmann_json)
 shoal_warnings(shoal_plot_fixture)
 add_executable(shoal-plot-fixture fixture_main.cpp)
-target_link_libraries(shoal-plot-fixture PRIVATE shoal_plot_fixture shoal::cli spdlog::spdlog)
+target_link_libraries(shoal-plot-fixture PRIVATE shoal_plot_fixture shoal::cli_support spdlog::spdlog)
 shoal_warnings(shoal-plot-fixture)

@@ -5,5 +5,5 @@ target_link_libraries(shoal_sim_runner PUBLIC shoal::agent shoal::world shoal::o
 shoal_warnings(shoal_sim_runner)
 
 add_executable(shoal-sim main.cpp)
-target_link_libraries(shoal-sim PRIVATE shoal::sim_runner shoal::cli spdlog::spdlog)
+target_link_libraries(shoal-sim PRIVATE shoal::sim_runner shoal::cli_support spdlog::spdlog)
 shoal_warnings(shoal-sim)

@@ -41,5 +41,5 @@ target_link_libraries(shoal_study_core
 shoal_warnings(shoal_study_core)
 
 add_executable(shoal-study main.cpp)
-target_link_libraries(shoal-study PRIVATE shoal_study_core shoal::cli fmt::fmt spdlog::spdlog)
+target_link_libraries(shoal-study PRIVATE shoal_study_core shoal::cli_support fmt::fmt spdlog::spdlog)
 shoal_warnings(shoal-study)

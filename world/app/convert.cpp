@@ -1,4 +1,4 @@
-#include "convert.hpp"
+#include "shoal/world_app/convert.hpp"
 
 #include <limits>
 

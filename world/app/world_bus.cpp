@@ -12,9 +12,9 @@
 #include <shoal/wire/world_statePubSubTypes.h>
 #include <spdlog/spdlog.h>
 
-#include "convert.hpp"
 #include "shoal/contract/topics.hpp"
 #include "shoal/dds/qos_profiles.hpp"
+#include "shoal/world_app/convert.hpp"
 
 namespace shoal::world_app {
 namespace {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The world never trusts a command. Robot 5's agent is shoal-fault-agent: the
-# real controller, whose answers it corrupts (tools/fault_agent/fault_plan.hpp).
+# real controller, whose answers it corrupts (tests/rigs/fault_agent/fault_plan.hpp).
 # (1) Values, every 7th step in turn: NaN heading, infinite speed, NaN alpha,
 #     a mode outside the enumeration -> zero speed and a logged rejection;
 #     1e6 m/s -> clamped to V_max; -5 m/s -> clamped to 0; a 200 kB sample

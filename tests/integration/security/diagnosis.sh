@@ -2,7 +2,7 @@
 # Issue 5: when a secure participant cannot be created, the likely cause is printed instead of Fast
 # DDS's bare "Cannot create participant due to initialization error". Each case breaks one file of
 # agent 1's otherwise good credentials; Fast DDS must refuse the participant, and the diagnosis
-# (shoal::security_diagnosis, run by the probe on refusal) must name the cause. The control: the
+# (the DDS runtime's shoal/security/, run by the probe on refusal) must name the cause. The control: the
 # unbroken credentials make a participant and the diagnosis finds nothing in them.
 TEST_NAME=security_diagnosis
 source "$(dirname "$0")/common.sh"

@@ -5,7 +5,7 @@
 # phase is the control that the outsider would see and inject everything without DDS-Security.
 # Controls and attackers alike replace their participant when they got nothing after a few seconds
 # (--retry-after): Fast DDS 2.9.1 can leave a pair of secure participants unauthenticated for good
-# (see tools/secure_probe/probe.cpp), and neither a control nor a refusal may rest on that.
+# (see tests/rigs/secure_probe/probe.cpp), and neither a control nor a refusal may rest on that.
 TEST_NAME=security_outsider
 source "$(dirname "$0")/common.sh"
 

@@ -16,7 +16,7 @@ target_link_libraries(shoal_fuzz_targets PUBLIC shoal::agent shoal::world shoal:
 shoal_warnings(shoal_fuzz_targets)
 
 add_executable(shoal-fuzz-replay replay_main.cpp)
-target_link_libraries(shoal-fuzz-replay PRIVATE shoal_fuzz_targets shoal::cli)
+target_link_libraries(shoal-fuzz-replay PRIVATE shoal_fuzz_targets shoal::cli_support)
 shoal_warnings(shoal-fuzz-replay)
 
 if(SHOAL_BUILD_FUZZERS)

@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
-    spdlog::info("wire types: {}", shoal::probe::has_wire_types() ? "shoal::wire" : "probe string type");
+    spdlog::info("wire types: {}", shoal::probe::has_wire_types() ? "shoal::contract_wire" : "probe string type");
     auto probe = std::make_unique<shoal::probe::ProbeRun>(opt, g_stop);
     const auto report = probe->run();
     Log::Flush();

@@ -3,7 +3,7 @@
 #include <array>
 #include <limits>
 
-#include "convert.hpp"
+#include "shoal/agent_app/convert.hpp"
 
 namespace shoal::fault_agent {
 namespace {

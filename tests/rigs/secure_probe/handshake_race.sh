@@ -8,7 +8,7 @@
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-root=$(cd "$here/../.." && pwd)
+root=$(cd "$here/../../.." && pwd)
 agents=13 trials=5 retry=0 stagger=0 bin=${SHOAL_BIN:-$root/build/bin}
 while (($#)); do
   case $1 in

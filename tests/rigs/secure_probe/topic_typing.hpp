@@ -1,6 +1,6 @@
 #pragma once
 // Which type a probe endpoint uses on a topic and what it writes there. With the wire contract
-// built (shoal::wire), known shoal topics get the real type name, key kind and a well-formed
+// built (shoal::contract_wire), known shoal topics get the real type name, key kind and a well-formed
 // sample; other topics get the probe's own string type.
 
 #include "probe_options.hpp"

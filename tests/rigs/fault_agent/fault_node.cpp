@@ -8,8 +8,8 @@
 #include <shoal/wire/sensor_viewPubSubTypes.h>
 #include <spdlog/spdlog.h>
 
-#include "convert.hpp"
 #include "shoal/agent/params_io.hpp"
+#include "shoal/agent_app/convert.hpp"
 #include "shoal/contract/topics.hpp"
 #include "shoal/dds/exit_codes.hpp"
 #include "shoal/dds/qos_profiles.hpp"

@@ -16,9 +16,9 @@
 #include <shoal/wire/sensor_viewPubSubTypes.h>
 #include <shoal/wire/world_statePubSubTypes.h>
 
-#include "../../../agent/app/convert.hpp"
-#include "../../../observer/app/convert.hpp"
-#include "../../../world/app/convert.hpp"
+#include "shoal/agent_app/convert.hpp"
+#include "shoal/observer_app/convert.hpp"
+#include "shoal/world_app/convert.hpp"
 
 namespace shoal {
 namespace {
