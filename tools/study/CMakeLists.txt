@@ -2,6 +2,8 @@
 # runner), the paper's tables and figures, report.md/.html.
 add_library(shoal_study_core STATIC
   case_generator.cpp
+  case_validity.cpp
+  layout_families.cpp
   param_overrides.cpp
   run_row.cpp
   aggregate.cpp

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "layout_families.hpp"
 #include "shoal/world/random_placement.hpp"
 
 namespace shoal::study {
@@ -202,6 +203,12 @@ std::optional<Family> family_from_string(std::string_view s) {
   if (s == "static") return Family::Static;
   if (s == "moving") return Family::Moving;
   if (s == "new-threats") return Family::NewThreats;
+  if (s == "threat-anywhere") return Family::ThreatAnywhere;
+  if (s == "swarm-size") return Family::SwarmSize;
+  if (s == "arena-size") return Family::ArenaSize;
+  if (s == "clutter") return Family::Clutter;
+  if (s == "moving-bounce") return Family::MovingBounce;
+  if (s == "multi-threat") return Family::MultiThreat;
   return std::nullopt;
 }
 
@@ -210,11 +217,22 @@ std::string_view to_string(Family f) {
     case Family::Static: return "static";
     case Family::Moving: return "moving";
     case Family::NewThreats: return "new-threats";
+    case Family::ThreatAnywhere: return "threat-anywhere";
+    case Family::SwarmSize: return "swarm-size";
+    case Family::ArenaSize: return "arena-size";
+    case Family::Clutter: return "clutter";
+    case Family::MovingBounce: return "moving-bounce";
+    case Family::MultiThreat: return "multi-threat";
   }
   return "?";
 }
 
+std::string_view family_names() {
+  return "static, moving, new-threats, threat-anywhere, swarm-size, arena-size, clutter, moving-bounce, multi-threat";
+}
+
 std::string generate_case(Family family, std::uint64_t seed) {
+  if (is_layout_family(family)) return generate_layout_case(family, seed);
   // Seed the stream with a hash of (family, seed): SplitMix64 states that
   // differ by a multiple of its increment would give overlapping streams.
   world::SplitMix64 mixer(seed ^ (0xa0761d6478bd642fULL * (static_cast<std::uint64_t>(family) + 1)));

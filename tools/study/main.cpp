@@ -23,7 +23,7 @@ namespace {
 int write_cases(const std::string& family_name, int count, std::uint64_t first_seed, const std::string& out) {
   const auto family = shoal::study::family_from_string(family_name);
   if (!family) {
-    std::fprintf(stderr, "shoal-study: --family: '%s' is not one of static, moving, new-threats\n", family_name.c_str());
+    fmt::print(stderr, "shoal-study: --family: '{}' is not one of {}\n", family_name, shoal::study::family_names());
     return 2;
   }
   std::filesystem::create_directories(out);
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   std::string family = "moving", cases_out;
   int count = 30;
   std::uint64_t first_seed = 1;
-  cases->add_option("--family", family, "static, moving or new-threats");
+  cases->add_option("--family", family, std::string(shoal::study::family_names()));
   cases->add_option("--count", count, "number of cases")->check(CLI::Range(1, 100000));
   cases->add_option("--first-seed", first_seed, "seed of the first case");
   cases->add_option("--out", cases_out, "directory to write the cases into")->required();
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   shoal::study::RunCommandOptions ro;
   ro.jobs = cores;
   std::string families = "moving", run_out;
-  run->add_option("--family", families, "static, moving, new-threats (comma-separated for several)");
+  run->add_option("--family", families, fmt::format("{} (comma-separated for several)", shoal::study::family_names()));
   run->add_option("--cases", ro.cases, "the first K cases of each family (seeds first-seed .. first-seed+K-1)")
       ->check(CLI::Range(1, 100000));
   run->add_option("--first-seed", ro.first_seed, "seed of the first case");

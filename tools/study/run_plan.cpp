@@ -13,7 +13,7 @@ namespace shoal::study {
 
 std::vector<StudyCase> generated_cases(const std::string& family, int count, std::uint64_t first_seed) {
   const auto f = family_from_string(family);
-  if (!f) throw std::invalid_argument("family '" + family + "' is not one of static, moving, new-threats");
+  if (!f) throw std::invalid_argument(fmt::format("family '{}' is not one of {}", family, family_names()));
   std::vector<StudyCase> out;
   for (int i = 0; i < count; ++i) {
     const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);

@@ -8,5 +8,6 @@ if(TARGET shoal_study_core)
       study/param_overrides_test.cpp
       study/progress_test.cpp
       study/report_document_test.cpp
-    LIBS shoal_study_core)
+      study/layout_families_test.cpp
+    LIBS shoal_study_core yaml-cpp)
 endif()
