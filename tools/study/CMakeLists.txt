@@ -20,6 +20,9 @@ add_library(shoal_study_core STATIC
   paper_plan.cpp
   paper_report.cpp
   paper_command.cpp
+  seed_sets.cpp
+  generalize_report.cpp
+  generalize_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/engine_fingerprint.cpp
 )
 target_include_directories(shoal_study_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -300,6 +300,26 @@ bool is_layout_family(Family f) {
   }
 }
 
+std::vector<Family> layout_families() {
+  return {Family::ThreatAnywhere, Family::SwarmSize, Family::ArenaSize, Family::Clutter, Family::MovingBounce,
+          Family::MultiThreat};
+}
+
+std::string_view family_summary(Family f) {
+  switch (f) {
+    case Family::Static: return "the paper's layout: a threat in a corner, 13 robots, a 70 m arena, 3-5 static obstacles across the way out";
+    case Family::Moving: return "the paper's layout with 2 static obstacles and one moving obstacle crossing the way out";
+    case Family::NewThreats: return "the paper's layout with two more threats appearing beside the swarm's way out";
+    case Family::ThreatAnywhere: return "the threat in a corner, beside a wall or near the arena's centre (cycling with the seed), the swarm on a random side of it";
+    case Family::SwarmSize: return "5 to 50 robots (5, 8, 10, 13, 16, 20, 25, 30, 35, 40, 45, 50), the arena 70 sqrt(N/13) m a side, at least 70 m";
+    case Family::ArenaSize: return "arenas 50 to 150 m wide (steps of 10 m, cycling) and 50 to 150 m high (random, steps of 5 m), 13 robots";
+    case Family::Clutter: return "0 to 12 static obstacles (boxes and circles 2-7 m) anywhere in a 70 m arena";
+    case Family::MovingBounce: return "2 to 4 moving obstacles (0.3-0.6 m/s) that bounce off the walls, one crossing the way out, plus 2 static ones";
+    case Family::MultiThreat: return "2 to 4 threats: the first at the start, the others 12-22 s apart from 15-30 s on, beside the swarm's way out";
+  }
+  return "";
+}
+
 LayoutSpec layout_spec(Family f, std::uint64_t seed) {
   if (!is_layout_family(f)) throw std::invalid_argument(fmt::format("{} is not a layout family", to_string(f)));
   world::SplitMix64 rng = stream(f, seed, 0x5bd1e995ULL);

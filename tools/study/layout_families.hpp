@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "case_generator.hpp"
 
@@ -41,6 +42,12 @@ struct LayoutSpec {
 
 /// True for the families this file generates.
 bool is_layout_family(Family f);
+
+/// The six layout families, in the order above.
+std::vector<Family> layout_families();
+
+/// One sentence on what a family's cases look like (any family), for reports.
+std::string_view family_summary(Family f);
 
 /// The spec of case `seed` of a layout family (deterministic).
 LayoutSpec layout_spec(Family f, std::uint64_t seed);

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "case_generator.hpp"
+#include "generalize_command.hpp"
 #include "paper_command.hpp"
 #include "run_command.hpp"
 #include "shoal/cli/usage.hpp"
@@ -98,6 +99,24 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   paper->add_flag("--fresh", po.fresh, "redo every run, even those already finished");
 
+  auto* gen = app.add_subcommand("generalize", "every generalization family x method on the tuning or the evaluation seeds, "
+                                                "and its report (resumable)");
+  shoal::study::GeneralizeOptions go;
+  go.jobs = cores;
+  std::string gen_out;
+  gen->add_option("--seeds", go.seeds, "tuning (case seeds 100001...) or evaluation (900001...: run once, after the last "
+                                       "change)")->required()->check(CLI::IsMember({"tuning", "evaluation"}));
+  gen->add_option("--cases", go.cases, "cases per family")->check(CLI::Range(1, 100000))->capture_default_str();
+  gen->add_option("--families", go.families, fmt::format("comma-separated, of: {} (default: the six generalization "
+                                                         "families)", shoal::study::family_names()));
+  gen->add_option("--methods", go.methods, "comma-separated methods (default: " + shoal::study::library_methods() + ")");
+  gen->add_option("--out", gen_out, "study directory")->required();
+  gen->add_option("--jobs", go.jobs, "runs in parallel (default: hardware cores)")->check(CLI::Range(1, 1024));
+  gen->add_option("--params", go.params_file, "agent parameters YAML (default: built-in defaults)")->check(CLI::ExistingFile);
+  gen->add_option("--set", go.sets, "override one parameter, key=value; repeatable")->allow_extra_args(false);
+  gen->add_flag("--fresh", go.fresh, "redo every run, even those already finished");
+  gen->add_flag("--dry-run", go.dry_run, "print the runs (case, method) and run nothing");
+
   if (const auto code = shoal::cli::parse(app, argc, argv)) return *code;
   spdlog::set_default_logger(spdlog::stderr_color_mt("shoal-study"));
   spdlog::set_level(spdlog::level::from_str(log_level));
@@ -109,6 +128,11 @@ int main(int argc, char** argv) {
     ro.out = run_out;
     ro.tty = tty;
     return shoal::study::run_command(ro);
+  }
+  if (*gen) {
+    go.out = gen_out;
+    go.tty = tty;
+    return shoal::study::generalize_command(go);
   }
   po.out = paper_out;
   po.tty = tty;

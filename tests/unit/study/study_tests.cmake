@@ -9,5 +9,6 @@ if(TARGET shoal_study_core)
       study/progress_test.cpp
       study/report_document_test.cpp
       study/layout_families_test.cpp
-    LIBS shoal_study_core yaml-cpp)
+      study/generalize_report_test.cpp
+    LIBS shoal_study_core yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 endif()
