@@ -2,6 +2,8 @@
 # runner), the paper's tables and figures, report.md/.html.
 add_library(shoal_study_core STATIC
   case_generator.cpp
+  case_validity.cpp
+  layout_families.cpp
   param_overrides.cpp
   run_row.cpp
   aggregate.cpp
@@ -18,6 +20,9 @@ add_library(shoal_study_core STATIC
   paper_plan.cpp
   paper_report.cpp
   paper_command.cpp
+  seed_sets.cpp
+  generalize_report.cpp
+  generalize_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/engine_fingerprint.cpp
 )
 target_include_directories(shoal_study_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "case_generator.hpp"
+#include "generalize_command.hpp"
 #include "paper_command.hpp"
 #include "run_command.hpp"
 #include "shoal/agent/controller.hpp"
@@ -24,7 +25,7 @@ namespace {
 int write_cases(const std::string& family_name, int count, std::uint64_t first_seed, const std::string& out) {
   const auto family = shoal::study::family_from_string(family_name);
   if (!family) {
-    std::fprintf(stderr, "shoal-study: --family: '%s' is not one of static, moving, new-threats\n", family_name.c_str());
+    fmt::print(stderr, "shoal-study: --family: '{}' is not one of {}\n", family_name, shoal::study::family_names());
     return 2;
   }
   std::filesystem::create_directories(out);
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
   std::string family = "moving", cases_out;
   int count = 30;
   std::uint64_t first_seed = 1;
-  cases->add_option("--family", family, "static, moving or new-threats");
+  cases->add_option("--family", family, std::string(shoal::study::family_names()));
   cases->add_option("--count", count, "number of cases")->check(CLI::Range(1, 100000));
   cases->add_option("--first-seed", first_seed, "seed of the first case");
   cases->add_option("--out", cases_out, "directory to write the cases into")->required();
@@ -75,7 +76,7 @@ int main(int argc, char** argv) {
   shoal::study::RunCommandOptions ro;
   ro.jobs = cores;
   std::string families = "moving", run_out;
-  run->add_option("--family", families, "static, moving, new-threats (comma-separated for several)");
+  run->add_option("--family", families, fmt::format("{} (comma-separated for several)", shoal::study::family_names()));
   run->add_option("--cases", ro.cases, "the first K cases of each family (seeds first-seed .. first-seed+K-1)")
       ->check(CLI::Range(1, 100000));
   run->add_option("--first-seed", ro.first_seed, "seed of the first case");
@@ -99,6 +100,24 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   paper->add_flag("--fresh", po.fresh, "redo every run, even those already finished");
 
+  auto* gen = app.add_subcommand("generalize", "every generalization family x method on the tuning or the evaluation seeds, "
+                                                "and its report (resumable)");
+  shoal::study::GeneralizeOptions go;
+  go.jobs = cores;
+  std::string gen_out;
+  gen->add_option("--seeds", go.seeds, "tuning (case seeds 100001...) or evaluation (900001...: run once, after the last "
+                                       "change)")->required()->check(CLI::IsMember({"tuning", "evaluation"}));
+  gen->add_option("--cases", go.cases, "cases per family")->check(CLI::Range(1, 100000))->capture_default_str();
+  gen->add_option("--families", go.families, fmt::format("comma-separated, of: {} (default: the six generalization "
+                                                         "families)", shoal::study::family_names()));
+  gen->add_option("--methods", go.methods, "comma-separated methods (default: " + shoal::study::library_methods() + ")");
+  gen->add_option("--out", gen_out, "study directory")->required();
+  gen->add_option("--jobs", go.jobs, "runs in parallel (default: hardware cores)")->check(CLI::Range(1, 1024));
+  gen->add_option("--params", go.params_file, "agent parameters YAML (default: built-in defaults)")->check(CLI::ExistingFile);
+  gen->add_option("--set", go.sets, "override one parameter, key=value; repeatable")->allow_extra_args(false);
+  gen->add_flag("--fresh", go.fresh, "redo every run, even those already finished");
+  gen->add_flag("--dry-run", go.dry_run, "print the runs (case, method) and run nothing");
+
   if (const auto code = shoal::cli::parse(app, argc, argv)) return *code;
   spdlog::set_default_logger(spdlog::stderr_color_mt("shoal-study"));
   spdlog::set_level(spdlog::level::from_str(log_level));
@@ -110,6 +129,11 @@ int main(int argc, char** argv) {
     ro.out = run_out;
     ro.tty = tty;
     return shoal::study::run_command(ro);
+  }
+  if (*gen) {
+    go.out = gen_out;
+    go.tty = tty;
+    return shoal::study::generalize_command(go);
   }
   po.out = paper_out;
   po.tty = tty;
