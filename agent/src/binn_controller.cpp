@@ -83,7 +83,9 @@ Command BinnController::step(const SensorView& view) {
   for (const auto& r : view.robots) seen_ids_.insert(r.id);
 
   const ModeInputs in = modes_.observe(view);
+  const Mode mode_before = mode_;
   mode_ = next_mode(mode_, in, params_.rules.handoff_needs_no_threat);
+  if (mode_before == Mode::Align && mode_ == Mode::Follow) flight_origin_ = SensedThreat{view.self.x, view.self.y};
   const std::int32_t index_before = hierarchy_;
   hierarchy_ = hierarchy_index(mode_, view.robots, hierarchy_);
   if (mode_ == Mode::Follow) {
@@ -146,7 +148,9 @@ Eigen::Vector2d BinnController::safe_ground_force(const SensorView& view, Neural
   const auto& f = params_.forces;
   auto& g = map.grid();
   g.clear_input();
-  safe_.update(map, view.arena, modes_.memory().threats(),
+  std::vector<SensedThreat> dangers = modes_.memory().threats();
+  if (params_.rules.flee_flight_origin && flight_origin_) dangers.push_back(*flight_origin_);
+  safe_.update(map, view.arena, dangers,
                SafeGroundParams{escape_distance(), f.safe_ground_wall_margin, f.safe_ground_reach_fraction});
   for (const Cell& c : safe_.cells()) g.set_input(c.ix, c.iy, E);
   stamp_border(map, -E);
@@ -159,11 +163,39 @@ Eigen::Vector2d BinnController::safe_ground_force(const SensorView& view, Neural
   }
   g.integrate(params_.binn.dt, params_.binn.iterations);
 
-  if (safe_.contains(view.self.x, view.self.y)) return Eigen::Vector2d::Zero();  // arrived: eq. (16)'s d > d_s
+  Eigen::Vector2d force = Eigen::Vector2d::Zero();
+  if (params_.rules.escape_keeps_distance) {
+    int close = 0;
+    force += f.escape_repulsion_weight * neighbour_repulsion(view, close);
+  }
+  if (safe_.contains(view.self.x, view.self.y)) return force;  // arrived: eq. (16)'s d > d_s
   const auto here = map.cell_at(view.self.x, view.self.y);
-  if (!here) return Eigen::Vector2d::Zero();
+  if (!here) return force;
   trail_.step(*here);
-  return towards(map, attraction_command(g, *here, command_rules_), view.self, f.C_R);
+  return force + towards(map, attraction_command(g, *here, command_rules_), view.self, f.C_R);
+}
+
+Eigen::Vector2d BinnController::neighbour_repulsion(const SensorView& view, int& close) {
+  prepare_local_maps(view);
+  NeuralMap& rep = *repulsion_map_;
+  const double E = params_.binn.E, Rd = params_.forces.desired_distance;
+  close = 0;
+  for (const auto& r : view.robots) {
+    const double d = distance(r, view.self);
+    if (d > 0.0 && d <= Rd) {
+      ++close;
+      const bool body = params_.rules.repulsion_bodies && d <= params_.forces.robot_obstacle_distance;
+      rep.set_point_input(r.x, r.y, body ? -E : E);
+    }
+  }
+  if (close == 0) return Eigen::Vector2d::Zero();
+  for (const auto& t : view.threats) rep.set_point_input(t.x, t.y, E);
+  stamp_obstacles(rep, view, -E);
+  rep.grid().integrate(params_.binn.dt, params_.binn.iterations);
+  const auto here = rep.cell_at(view.self.x, view.self.y);
+  if (!here) return Eigen::Vector2d::Zero();
+  return close * towards(rep, repulsion_command(rep.grid(), *here, std::nullopt, command_rules_), view.self,
+                         params_.forces.C_R);
 }
 
 void BinnController::prepare_local_maps(const SensorView& view) {

@@ -37,7 +37,7 @@ std::vector<std::string> split_list(const std::string& s) {
 
 std::string library_methods() {
   std::string out;
-  for (const auto& m : split_list(std::string(agent::method_names()))) out += (out.empty() ? "" : ",") + m;
+  for (const auto m : agent::all_methods()) out += (out.empty() ? "" : ",") + std::string(agent::to_string(m));
   return out;
 }
 
@@ -65,16 +65,18 @@ int generalize_command(const GeneralizeOptions& opt) {
     const auto methods = parse_methods(opt.methods.empty() ? library_methods() : opt.methods);
     for (const auto m : methods) header.methods.emplace_back(agent::to_string(m));
 
-    const agent::AgentParams base = opt.params_file.empty() ? agent::AgentParams{} : agent::load_params(opt.params_file);
+    const auto base_of = method_params_from(opt.params_file);
+    const agent::AgentParams base = base_of(agent::Method::Shoal);
     const auto overrides = parse_overrides(opt.sets);
     const auto effective = effective_overrides(base, overrides);
     const agent::AgentParams params = apply_overrides(base, effective);
     header.params_source = opt.params_file.empty() ? "built-in defaults" : opt.params_file;
+    // shoal's parameters (the paper's method runs with its own defaults, deploy/params/paper.yaml)
     header.params_sha256 = agent::params_sha256(params);
     header.overrides = overrides_label(effective);
     header.engine = std::string(engine_fingerprint());
     for (const auto& f : header.families) {
-      add_runs(plan, generated_cases(f, opt.cases, first_seed(*set)), methods, base, {overrides});
+      add_runs(plan, generated_cases(f, opt.cases, first_seed(*set)), methods, base_of, {overrides});
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "{}: {}\n", kWho, e.what());

@@ -60,6 +60,9 @@ class BinnController final : public Controller {
   /// Repulsion from neighbours nearer than R_d (Align robots with AlignBehaviour::Separate).
   Eigen::Vector2d separation_force(const SensorView& view);
   void prepare_local_maps(const SensorView& view);
+  /// sum over neighbours within R_d of eq. (15)'s f_R on the repulsion map
+  /// (its inputs stamped here); `close` gets their number.
+  Eigen::Vector2d neighbour_repulsion(const SensorView& view, int& close);
   /// sum [x_l]- of eq. (25) around the robot's cell (rules.inhibition_without_bodies:
   /// on a map of the obstacles and walls alone).
   double obstacle_inhibition(const SensorView& view, const NeuralMap& attraction, Cell here);
@@ -79,6 +82,7 @@ class BinnController final : public Controller {
   SafeGround safe_;
   NeighbourMotion motion_{1.0};                ///< neighbours' velocities from successive sightings
   std::unordered_set<std::uint32_t> seen_ids_; ///< every robot it has seen (rules.escape_distance_grows)
+  std::optional<SensedThreat> flight_origin_;  ///< where it joined the escape (rules.flee_flight_origin)
   std::optional<NeuralMap> arena_map_;         ///< Escape robot's map (lazily created)
   bool arena_settled_ = false;                 ///< safe ground: the arena map had its first long integration
   std::optional<NeuralMap> attraction_map_;    ///< Follow robot's local maps

@@ -37,6 +37,7 @@ struct ForceParams {
   double safe_ground_wall_margin = 8.0;    ///< rules.escape_to_safe_ground: safe ground keeps this far from the walls [m] (shoal)
   double safe_ground_reach_fraction = 0.9; ///< rules.escape_to_safe_ground: share of the farthest reachable distance when d_s is out of reach (shoal)
   int safe_ground_settle_iterations = 200; ///< rules.escape_to_safe_ground: extra integration steps of the arena map on the first Escape step (shoal)
+  double escape_repulsion_weight = 0.5;    ///< rules.escape_keeps_distance: weight of an Escape robot's repulsion from close neighbours (shoal)
 };
 
 /// Self-adaptive ratio, eq. (25) and Algorithm 1.

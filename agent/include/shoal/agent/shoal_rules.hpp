@@ -58,6 +58,18 @@ struct ShoalRules {
   /// first): a longer swarm needs its head further away.
   bool escape_distance_grows = false;
 
+  /// rules.escape_to_safe_ground: a robot remembers where it was when it
+  /// joined the escape (turned Follow), and as an Escape robot keeps its
+  /// escape distance from that place too. A follower that turns Escape on a
+  /// new threat never sensed the first one; the place its flight began is
+  /// what its own senses tell it of where that danger was.
+  bool flee_flight_origin = false;
+  /// An Escape robot keeps its distance from neighbours within R_d as a
+  /// Follow robot does (eq. 15, weighted escape_repulsion_weight), instead of
+  /// F_RT alone: several Escape robots, or a stopped one and its followers,
+  /// would otherwise run into each other.
+  bool escape_keeps_distance = false;
+
   /// Every rule off: the paper's method as written.
   static ShoalRules none();
 };
@@ -82,6 +94,8 @@ inline constexpr RuleSwitch kRuleSwitches[] = {
     {"inhibition_without_bodies", &ShoalRules::inhibition_without_bodies},
     {"escape_to_safe_ground", &ShoalRules::escape_to_safe_ground},
     {"escape_distance_grows", &ShoalRules::escape_distance_grows},
+    {"flee_flight_origin", &ShoalRules::flee_flight_origin},
+    {"escape_keeps_distance", &ShoalRules::escape_keeps_distance},
 };
 
 inline ShoalRules ShoalRules::none() {
