@@ -1,5 +1,7 @@
 #include "generalize_report.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -52,6 +54,23 @@ nlohmann::ordered_json mean_sd_json(const MeanSd& m) {
 
 }  // namespace
 
+int unsensed_threats(const observer::RunRecord& run) {
+  int n = 0;
+  for (const auto& th : run.info.threats) {
+    bool appeared = false, sensed = false;
+    for (const auto& st : run.states) {
+      if (st.time_s + 1e-9 < th.appear_at_s) continue;
+      appeared = true;
+      for (const auto& r : st.robots) {
+        if (std::hypot(r.x - th.x, r.y - th.y) <= run.info.sensing_range) sensed = true;
+      }
+      if (sensed) break;
+    }
+    if (appeared && !sensed) ++n;
+  }
+  return n;
+}
+
 PrimaryCauses primary_cause(const RunRow& r) {
   PrimaryCauses c;
   if (r.success) return c;
@@ -90,8 +109,10 @@ std::vector<GeneralizeCell> generalize_cells(const std::filesystem::path& study_
         cell.causes.never_escaped += p.never_escaped;
         cell.causes.other += p.other;
         if (r->wall_contacts > 0) ++cell.anatomy.runs_wall_contact;
-        const FailureAnatomy a = failure_anatomy(observer::read_run_dir(study_dir / r->run_dir));
+        const observer::RunRecord run = observer::read_run_dir(study_dir / r->run_dir);
+        const FailureAnatomy a = failure_anatomy(run);
         auto& t = cell.anatomy;
+        if (unsensed_threats(run) > 0) ++t.runs_unsensed_threat;
         if (a.cut_off > 0) ++t.runs_cut_off;
         t.cut_off += static_cast<std::size_t>(a.cut_off);
         t.cut_off_follow += static_cast<std::size_t>(a.cut_off_follow);
@@ -174,7 +195,7 @@ ReportDocument generalize_document(const GeneralizeHeader& h, const std::vector<
                               fmt::format("{} ({} Follow, {} Align)", a.cut_off, a.cut_off_follow, a.cut_off_align),
                               fmt::format("{}", a.runs_split), fmt::format("{}", a.runs_unsafe),
                               fmt::format("{} ({} in the swarm)", a.unsafe, a.unsafe_in_swarm),
-                              fmt::format("{}", a.runs_wall_contact)});
+                              fmt::format("{}", a.runs_wall_contact), fmt::format("{}", a.runs_unsensed_threat)});
       if (!c->failed_cases.empty()) failed.push_back(fmt::format("{}: {}", m, joined(c->failed_cases, ", ")));
     }
     d.table({"method", "successes", "rate", "Wilson 95 %", "escape time [s]", "energy [kJ]"}, rate_rows);
@@ -184,9 +205,10 @@ ReportDocument generalize_document(const GeneralizeHeader& h, const std::vector<
     }
     d.paragraph("Why the failed runs failed, one cause per run (the first that applies, in the order of the columns):");
     d.table({"method", "failed", "collision", "lost members", "never escaped (t_max)", "cut short / other"}, cause_rows);
-    d.paragraph("Where the failed runs left their robots at the end (from each run's trajectories):");
+    d.paragraph("Where the failed runs left their robots at the end (from each run's trajectories), and in how many a "
+                "threat appeared that no robot ever came within R_s of (the swarm could not sense it):");
     d.table({"method", "runs with cut-off robots", "cut-off robots", "runs split in ≥ 3 groups", "runs with robots not safe",
-             "robots not safe", "runs touching a wall"},
+             "robots not safe", "runs touching a wall", "runs with a threat no robot sensed"},
             anatomy_rows);
     d.paragraph("Failed cases (each reruns alone: `shoal-sim --scenario cases/NAME.yaml --method METHOD`):");
     d.bullets(failed);
@@ -235,7 +257,7 @@ std::string generalize_json(const GeneralizeHeader& h, const std::vector<General
                     {"cut_off_follow", a.cut_off_follow}, {"cut_off_align", a.cut_off_align},
                     {"runs_split", a.runs_split},         {"runs_unsafe", a.runs_unsafe},
                     {"unsafe", a.unsafe},                 {"unsafe_in_swarm", a.unsafe_in_swarm},
-                    {"runs_wall_contact", a.runs_wall_contact}};
+                    {"runs_wall_contact", a.runs_wall_contact},     {"runs_unsensed_threat", a.runs_unsensed_threat}};
     r["failed_cases"] = c.failed_cases;
     out.push_back(std::move(r));
   }

@@ -14,6 +14,7 @@
 #include "aggregate.hpp"
 #include "report_document.hpp"
 #include "run_row.hpp"
+#include "shoal/observer/run_record.hpp"
 #include "seed_sets.hpp"
 
 namespace shoal::study {
@@ -46,7 +47,12 @@ struct AnatomyTotals {
   std::size_t runs_split = 0;    ///< three or more sensing-connected groups
   std::size_t runs_unsafe = 0, unsafe = 0, unsafe_in_swarm = 0;
   std::size_t runs_wall_contact = 0;
+  std::size_t runs_unsensed_threat = 0;  ///< a threat appeared that no robot came within R_s of
 };
+
+/// Threats of `run` that appeared but that no robot came within R_s of
+/// before the run ended: the swarm could not react to them with local sensing.
+int unsensed_threats(const observer::RunRecord& run);
 
 struct GeneralizeCell {
   std::string family, method;

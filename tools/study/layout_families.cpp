@@ -222,14 +222,16 @@ class Placer {
   }
 
   // Later threats appear beside the swarm's expected way out (as in the
-  // new-threats family), each one 12-22 s after the one before. They are
-  // nearer the line than there (4-9 m against 9-13 m): the swarm narrows
-  // as it escapes, and a threat no robot can sense leaves it unsafe.
+  // new-threats family), the first at 15-25 s, each next 8-14 s after the
+  // one before, so all of them while the swarm is still on its way and its
+  // place can be foreseen; nearer the line than there (4-9 m against
+  // 9-13 m), since a threat no robot comes within R_s of leaves the swarm
+  // unsafe with no way to know.
   bool place_later_threats(Layout& out) {
-    double t = u(15.0, 30.0);
+    double t = u(15.0, 25.0);
     double last = 0.0;
     for (int k = 1; k < s_.threats; ++k) {
-      const double reach = std::clamp(u(0.7, 1.0) * (5.0 + 0.8 * t) - 3.0, 8.0, 34.0);
+      const double reach = std::clamp(u(0.7, 1.0) * (5.0 + 0.8 * t) - 3.0, 8.0, 30.0);
       const double flank = (rng_.uniform() < 0.5 ? -1.0 : 1.0) * u(4.0, 9.0);
       const Vec p = along(reach, flank);
       if (!inside(p, 2.0)) return false;
@@ -238,7 +240,7 @@ class Placer {
       }
       out.threats.push_back({p, std::round(t * 10.0) / 10.0});
       last = out.threats.back().t;
-      t += u(12.0, 22.0);
+      t += u(8.0, 14.0);
     }
     out.t_max = std::max(s_.t_max, std::ceil(last + 75.0));
     return true;
@@ -315,7 +317,7 @@ std::string_view family_summary(Family f) {
     case Family::ArenaSize: return "arenas 50 to 150 m wide (steps of 10 m, cycling) and 50 to 150 m high (random, steps of 5 m), 13 robots";
     case Family::Clutter: return "0 to 12 static obstacles (boxes and circles 2-7 m) anywhere in a 70 m arena";
     case Family::MovingBounce: return "2 to 4 moving obstacles (0.3-0.6 m/s) that bounce off the walls, one crossing the way out, plus 2 static ones";
-    case Family::MultiThreat: return "2 to 4 threats: the first at the start, the others 12-22 s apart from 15-30 s on, beside the swarm's way out";
+    case Family::MultiThreat: return "2 to 4 threats: the first at the start, the others 8-14 s apart from 15-25 s on, 4-9 m beside the swarm's expected way out";
   }
   return "";
 }

@@ -60,6 +60,29 @@ TEST(PrimaryCause, GivenSeveralCausesThenTheFirstInOrderCounts) {
   EXPECT_EQ(primary_cause(odd).collision, 1U);
 }
 
+TEST(UnsensedThreats, GivenAThreatNoRobotCameNearThenItCountsAndOnlyOnceItHasAppeared) {
+  observer::RunRecord run;
+  run.info.sensing_range = 8.0;
+  // the robot waits at x = 5 m, creeps to 7 m and ends at 13 m (t = 2 s)
+  run.info.threats = {{0.0, 0.0, 0.0},     // 5 m from it: sensed
+                      {30.0, 0.0, 1.0},    // 17 m or more from t = 1 s on: never sensed
+                      {20.0, 0.0, 1.5},    // 13-15 m at first, 7 m at the end: sensed late
+                      {5.0, 0.0, 100.0}};  // appears after the run ended
+  for (int k = 0; k <= 20; ++k) {
+    WorldState st;
+    st.time_s = 0.1 * k;
+    RobotState r;
+    r.x = k < 20 ? 5.0 + 0.5 * (k > 15 ? k - 15 : 0) : 13.0;
+    r.y = 0.0;
+    st.robots.push_back(r);
+    run.states.push_back(st);
+  }
+  EXPECT_EQ(unsensed_threats(run), 1);
+  run.info.threats.pop_back();
+  run.info.threats[1].x = 15.0;  // now 2 m from the robot at the end: sensed
+  EXPECT_EQ(unsensed_threats(run), 0);
+}
+
 GeneralizeHeader header() {
   GeneralizeHeader h;
   h.seeds = SeedSet::Tuning;
