@@ -86,6 +86,11 @@ Command BinnController::step(const SensorView& view) {
   const Mode mode_before = mode_;
   mode_ = next_mode(mode_, in, params_.rules.handoff_needs_no_threat);
   if (mode_before == Mode::Align && mode_ == Mode::Follow) flight_origin_ = SensedThreat{view.self.x, view.self.y};
+  if (mode_ == Mode::Escape && mode_before != Mode::Escape) escape_step_ = view.step;
+  if (params_.rules.newest_escape_leads && mode_before == Mode::Escape && mode_ == Mode::Escape &&
+      modes_.sees_newer_escape(escape_step_, view.robot_id)) {
+    mode_ = Mode::Follow;  // the hand-off it did not see happen
+  }
   const std::int32_t index_before = hierarchy_;
   hierarchy_ = hierarchy_index(mode_, view.robots, hierarchy_);
   if (mode_ == Mode::Follow) {

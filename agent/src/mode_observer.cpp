@@ -12,7 +12,14 @@ ModeInputs ModeObserver::observe(const SensorView& view) {
   const bool appeared = appearance_.observe(view.self, view.threats);
   in.senses_new_threat = in_range_only_ ? appeared : unremembered;
   std::map<std::uint32_t, Mode> seen_modes;
+  escape_in_view_.clear();
   for (const auto& r : view.robots) {
+    if (r.mode == Mode::Escape) {
+      escape_in_view_.push_back(r.id);
+      escape_since_.try_emplace(r.id, view.step - 1);
+    } else {
+      escape_since_.erase(r.id);  // a later Escape spell is a new one
+    }
     in.sees_escape = in.sees_escape || r.mode == Mode::Escape;
     in.sees_follow = in.sees_follow || r.mode == Mode::Follow;
     const auto before = last_seen_modes_.find(r.id);
@@ -23,6 +30,15 @@ ModeInputs ModeObserver::observe(const SensorView& view) {
   }
   last_seen_modes_ = std::move(seen_modes);
   return in;
+}
+
+bool ModeObserver::sees_newer_escape(std::int64_t own_escape_step, std::uint32_t own_id) const {
+  for (const auto id : escape_in_view_) {
+    const auto since = escape_since_.find(id);
+    if (since == escape_since_.end()) continue;
+    if (since->second > own_escape_step || (since->second == own_escape_step && id < own_id)) return true;
+  }
+  return false;
 }
 
 }  // namespace shoal::agent

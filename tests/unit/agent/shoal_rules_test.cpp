@@ -242,3 +242,87 @@ TEST(SafeGroundRule, GivenACornerThreat_WhenItEscapes_ThenItStopsOnSafeGround) {
 
 }  // namespace
 }  // namespace shoal::agent
+
+namespace shoal::agent {
+namespace {
+
+// ---- newest_escape_leads ----------------------------------------------------------------
+
+TEST(NewestEscapeLeads, GivenANeighbourSeenTurningEscapeAfterThisRobot_WhenAsked_ThenItIsNewer) {
+  ModeObserver obs(8.0, 1.0, true);
+  obs.observe(SensorViewBuilder().step(6).at(10.0, 10.0).robot(2, 12.0, 10.0, Mode::Follow, 2).build());
+  obs.observe(SensorViewBuilder().step(7).at(10.0, 10.0).robot(2, 12.0, 10.0, Mode::Escape, 1).build());
+  EXPECT_TRUE(obs.sees_newer_escape(5, 9));   // it turned at step 6, this robot at 5
+  EXPECT_FALSE(obs.sees_newer_escape(6, 1));  // the same step: the lower id (1) keeps the lead
+  EXPECT_TRUE(obs.sees_newer_escape(6, 9));   // the same step: id 2 < 9 leads
+  EXPECT_FALSE(obs.sees_newer_escape(7, 9));  // it is older than a robot that turned at 7
+}
+
+TEST(NewestEscapeLeads, GivenAnEscapeRobotThatFirstSeesAnotherEscapeRobotLater_WhenTheRuleIsOn_ThenItHandsOver) {
+  for (const bool rule : {false, true}) {
+    AgentParams p;
+    p.rules.newest_escape_leads = rule;
+    BinnController c(p, RatioRule::Neurodynamic);
+    EXPECT_EQ(c.step(SensorViewBuilder().id(3).step(0).at(20.5, 20.5).threat(15.0, 15.0).build()).mode, Mode::Escape);
+    for (int k = 1; k < 20; ++k) c.step(SensorViewBuilder().id(3).step(k).at(20.5, 20.5).build());
+    // robot 2 comes into range already escaping (from a threat robot 3 never sensed)
+    const auto cmd = c.step(SensorViewBuilder().id(3).step(20).at(20.5, 20.5).robot(2, 25.5, 20.5, Mode::Escape, 1).build());
+    EXPECT_EQ(cmd.mode, rule ? Mode::Follow : Mode::Escape) << rule;
+  }
+}
+
+TEST(NewestEscapeLeads, GivenTheRobotItFollowedBeforeItTurnedEscape_WhenSeenAgain_ThenItKeepsTheLead) {
+  AgentParams p;
+  p.rules.newest_escape_leads = true;
+  BinnController c(p, RatioRule::Neurodynamic);
+  c.step(SensorViewBuilder().id(3).step(0).at(20.5, 20.5).robot(2, 22.5, 20.5, Mode::Escape, 1).build());
+  // a new threat appears beside robot 3: it turns Escape while robot 2 still is
+  const auto cmd = c.step(
+      SensorViewBuilder().id(3).step(1).at(20.5, 20.5).robot(2, 22.5, 20.5, Mode::Escape, 1).threat(17.0, 20.5).build());
+  EXPECT_EQ(cmd.mode, Mode::Escape);
+  EXPECT_EQ(c.step(SensorViewBuilder().id(3).step(2).at(20.5, 20.5).robot(2, 22.5, 20.5, Mode::Escape, 1).build()).mode,
+            Mode::Escape);
+}
+
+// ---- flee_flight_origin -------------------------------------------------------------------
+
+TEST(FleeFlightOrigin, GivenAFollowerThatTurnsEscapeOnANewThreat_WhenTheRuleIsOn_ThenWhereItJoinedIsNoSafeGround) {
+  for (const bool rule : {false, true}) {
+    AgentParams p;
+    p.rules.escape_to_safe_ground = true;
+    p.rules.flee_flight_origin = rule;
+    BinnController c(p, RatioRule::Neurodynamic);
+    // it joins the escape at (60.5, 40.5), following robot 2
+    EXPECT_EQ(c.step(SensorViewBuilder().step(0).at(60.5, 40.5).robot(2, 62.5, 40.5, Mode::Escape, 1).build()).mode,
+              Mode::Follow);
+    // later, far from there, a threat appears beside it
+    c.step(SensorViewBuilder().step(1).at(24.5, 40.5).build());
+    EXPECT_EQ(c.step(SensorViewBuilder().step(2).at(24.5, 40.5).threat(20.0, 40.5).build()).mode, Mode::Escape);
+    EXPECT_EQ(c.safe_ground().contains(60.0, 45.0), !rule) << rule;
+  }
+}
+
+// ---- escape_keeps_distance ------------------------------------------------------------------
+
+TEST(EscapeKeepsDistance, GivenAnEscapeRobotOnSafeGroundWithANeighbourTooClose_WhenTheRuleIsOn_ThenItMovesAwayFromIt) {
+  for (const bool rule : {false, true}) {
+    AgentParams p;
+    p.rules.escape_to_safe_ground = true;
+    p.rules.escape_keeps_distance = rule;
+    BinnController c(p, RatioRule::Neurodynamic);
+    c.step(SensorViewBuilder().step(0).at(15.5, 15.5).threat(12.0, 12.0).build());
+    Command cmd;
+    for (int k = 1; k < 5; ++k) {
+      cmd = c.step(SensorViewBuilder().step(k).at(55.5, 55.5).robot(2, 57.5, 55.5, Mode::Follow, 2).build());
+    }
+    if (rule) {
+      EXPECT_GT(cmd.speed, 0.0);
+      EXPECT_LT(std::cos(cmd.heading), 0.0) << cmd.heading;  // away from the neighbour east of it
+    } else {
+      EXPECT_EQ(cmd.speed, 0.0);  // on safe ground F_RT is zero
+    }
+  }
+}
+
+}  // namespace
+}  // namespace shoal::agent

@@ -83,6 +83,7 @@ class BinnController final : public Controller {
   NeighbourMotion motion_{1.0};                ///< neighbours' velocities from successive sightings
   std::unordered_set<std::uint32_t> seen_ids_; ///< every robot it has seen (rules.escape_distance_grows)
   std::optional<SensedThreat> flight_origin_;  ///< where it joined the escape (rules.flee_flight_origin)
+  std::int64_t escape_step_ = 0;               ///< the step it last turned Escape (rules.newest_escape_leads)
   std::optional<NeuralMap> arena_map_;         ///< Escape robot's map (lazily created)
   bool arena_settled_ = false;                 ///< safe ground: the arena map had its first long integration
   std::optional<NeuralMap> attraction_map_;    ///< Follow robot's local maps

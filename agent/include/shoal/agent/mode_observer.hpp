@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <vector>
 
 #include "shoal/agent/mode_machine.hpp"
 #include "shoal/agent/threat_memory.hpp"
@@ -24,11 +25,21 @@ class ModeObserver {
 
   const ThreatMemory& memory() const { return memory_; }
 
+  /// Whether a robot in the last observed view shows Escape and turned Escape
+  /// later than `own_escape_step` (the step of the view in which this robot
+  /// turned), as far as this robot's sightings tell, or at the same step with
+  /// a lower id than `own_id` (rules.newest_escape_leads).
+  bool sees_newer_escape(std::int64_t own_escape_step, std::uint32_t own_id) const;
+
  private:
   ThreatMemory memory_;
   ThreatAppearance appearance_;
   bool in_range_only_;
   std::map<std::uint32_t, Mode> last_seen_modes_;  ///< what each tracked neighbour showed last step
+  /// The step each neighbour turned Escape, as first seen: a view at step k
+  /// shows the mode of the command of step k - 1.
+  std::map<std::uint32_t, std::int64_t> escape_since_;
+  std::vector<std::uint32_t> escape_in_view_;  ///< Escape robots of the last view
 };
 
 }  // namespace shoal::agent

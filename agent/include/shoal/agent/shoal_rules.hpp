@@ -66,9 +66,16 @@ struct ShoalRules {
   bool flee_flight_origin = false;
   /// An Escape robot keeps its distance from neighbours within R_d as a
   /// Follow robot does (eq. 15, weighted escape_repulsion_weight), instead of
-  /// F_RT alone: several Escape robots, or a stopped one and its followers,
-  /// would otherwise run into each other.
+  /// F_RT alone: several Escape robots fleeing to the same ground, or a
+  /// stopped one and its followers, would otherwise run into each other.
   bool escape_keeps_distance = false;
+  /// The hand-off of Sec. III-A when the old Escape robot did not see the
+  /// switch: an Escape robot that sees an Escape robot which turned Escape
+  /// after it did (as far as its own sightings tell: the first view that
+  /// showed it in Escape mode) turns Follow; two that turned at the same step
+  /// leave the lead to the lower marker id. Without it two Escape robots
+  /// that never saw each other switch both lead, and the swarm splits.
+  bool newest_escape_leads = false;
 
   /// Every rule off: the paper's method as written.
   static ShoalRules none();
@@ -96,6 +103,7 @@ inline constexpr RuleSwitch kRuleSwitches[] = {
     {"escape_distance_grows", &ShoalRules::escape_distance_grows},
     {"flee_flight_origin", &ShoalRules::flee_flight_origin},
     {"escape_keeps_distance", &ShoalRules::escape_keeps_distance},
+    {"newest_escape_leads", &ShoalRules::newest_escape_leads},
 };
 
 inline ShoalRules ShoalRules::none() {
