@@ -187,7 +187,9 @@ Eigen::Vector2d BinnController::neighbour_repulsion(const SensorView& view, int&
   close = 0;
   for (const auto& r : view.robots) {
     const double d = distance(r, view.self);
-    if (d > 0.0 && d <= Rd) {
+    // Escape robots only: followers keep their own distance, and a leader
+    // that also gives way to them is held in place by its own swarm
+    if (d > 0.0 && d <= Rd && r.mode == Mode::Escape) {
       ++close;
       const bool body = params_.rules.repulsion_bodies && d <= params_.forces.robot_obstacle_distance;
       rep.set_point_input(r.x, r.y, body ? -E : E);

@@ -304,7 +304,7 @@ TEST(FleeFlightOrigin, GivenAFollowerThatTurnsEscapeOnANewThreat_WhenTheRuleIsOn
 
 // ---- escape_keeps_distance ------------------------------------------------------------------
 
-TEST(EscapeKeepsDistance, GivenAnEscapeRobotOnSafeGroundWithANeighbourTooClose_WhenTheRuleIsOn_ThenItMovesAwayFromIt) {
+TEST(EscapeKeepsDistance, GivenAnEscapeRobotOnSafeGroundWithAnotherTooClose_WhenTheRuleIsOn_ThenItMovesAwayFromIt) {
   for (const bool rule : {false, true}) {
     AgentParams p;
     p.rules.escape_to_safe_ground = true;
@@ -313,11 +313,11 @@ TEST(EscapeKeepsDistance, GivenAnEscapeRobotOnSafeGroundWithANeighbourTooClose_W
     c.step(SensorViewBuilder().step(0).at(15.5, 15.5).threat(12.0, 12.0).build());
     Command cmd;
     for (int k = 1; k < 5; ++k) {
-      cmd = c.step(SensorViewBuilder().step(k).at(55.5, 55.5).robot(2, 57.5, 55.5, Mode::Follow, 2).build());
+      cmd = c.step(SensorViewBuilder().step(k).at(55.5, 55.5).robot(2, 57.5, 55.5, Mode::Escape, 1).build());
     }
     if (rule) {
       EXPECT_GT(cmd.speed, 0.0);
-      EXPECT_LT(std::cos(cmd.heading), 0.0) << cmd.heading;  // away from the neighbour east of it
+      EXPECT_LT(std::cos(cmd.heading), 0.0) << cmd.heading;  // away from the Escape robot east of it
     } else {
       EXPECT_EQ(cmd.speed, 0.0);  // on safe ground F_RT is zero
     }

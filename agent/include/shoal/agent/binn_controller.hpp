@@ -60,7 +60,7 @@ class BinnController final : public Controller {
   /// Repulsion from neighbours nearer than R_d (Align robots with AlignBehaviour::Separate).
   Eigen::Vector2d separation_force(const SensorView& view);
   void prepare_local_maps(const SensorView& view);
-  /// sum over neighbours within R_d of eq. (15)'s f_R on the repulsion map
+  /// sum over Escape robots within R_d of eq. (15)'s f_R on the repulsion map
   /// (its inputs stamped here); `close` gets their number.
   Eigen::Vector2d neighbour_repulsion(const SensorView& view, int& close);
   /// sum [x_l]- of eq. (25) around the robot's cell (rules.inhibition_without_bodies:

@@ -64,10 +64,11 @@ struct ShoalRules {
   /// new threat never sensed the first one; the place its flight began is
   /// what its own senses tell it of where that danger was.
   bool flee_flight_origin = false;
-  /// An Escape robot keeps its distance from neighbours within R_d as a
-  /// Follow robot does (eq. 15, weighted escape_repulsion_weight), instead of
-  /// F_RT alone: several Escape robots fleeing to the same ground, or a
-  /// stopped one and its followers, would otherwise run into each other.
+  /// An Escape robot keeps its distance from other Escape robots within R_d
+  /// as a Follow robot does from its neighbours (eq. 15, weighted
+  /// escape_repulsion_weight), instead of F_RT alone: several Escape robots
+  /// fleeing to the same ground would otherwise run into each other.
+  /// (From every neighbour, its followers held a leader of 40 robots in place.)
   bool escape_keeps_distance = false;
   /// The hand-off of Sec. III-A when the old Escape robot did not see the
   /// switch: an Escape robot that sees an Escape robot which turned Escape
