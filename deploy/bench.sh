@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The benchmarks of issue 7, measured in one run and printed as one table.
+# shoal's benchmarks (BINN kernel, shoal-sim, study, lock-step and real-time DDS runs against
+# a bare Fast DDS harness), measured in one run and printed as one table.
 #
 #   deploy/bench.sh [--quick] [--out DIR] [--bin DIR] [--sections LIST]
 #       [--ns "13 32 64 128 256"] [--realtime-seconds S] [--realtime-ns "32 64 128 256"]

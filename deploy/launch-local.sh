@@ -125,8 +125,8 @@ next_participant() {
 # the text whose SHA-256 is the summary's params_sha256).
 agent_common=(--domain "$domain" --log-level "$log_level")
 [[ -n $qos ]] && agent_common+=(--qos "$qos")
-# --transport udp is faster than Fast DDS's default SHM + UDP in lock-step (deploy/bench.sh,
-# issue 7); the default stays SHM + UDP, which tests/integration/security/shm_plaintext.sh needs.
+# --transport udp is faster than Fast DDS's default SHM + UDP in lock-step (measured by
+# deploy/bench.sh); the default stays SHM + UDP, which tests/integration/security/shm_plaintext.sh needs.
 [[ -n $transport ]] && agent_common+=(--transport "$transport")
 [[ -n $secure ]] && agent_common+=(--secure "$secure")
 printf '%s\n' "$effective_params" > "$out/params.yaml"

@@ -7,7 +7,7 @@
   transport: Fast DDS's default (SHM + UDP) unless a process is given
     the transport option. UDPv4 only (launch-local.sh --transport udp, what
     deploy/bench.sh uses, and the Discovery Server profile above 48 agents)
-    is faster, measured by deploy/bench.sh (issue 7), lock-step at N = 13:
+    is faster, measured by deploy/bench.sh, lock-step at N = 13:
     SHM + UDP about 550 steps/s, UDP only about 800 reliable / 1040
     best-effort; at N = 128 SHM aborted processes (boost mutex timeouts).
     Socket buffers 4 MiB (the largest net.core.rmem_max/wmem_max allows

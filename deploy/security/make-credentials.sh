@@ -20,7 +20,7 @@ usage() {
 Usage: $SCRIPT_NAME [options] N DIR
 
 Makes, under DIR, for a run with agents 1..N:
-  identity_ca.cert.pem      Identity CA (issues identity certificates only)
+  identity_ca.cert.pem      Identity CA (signs identity certificates only)
   permissions_ca.cert.pem   Permissions CA (signs governance and permissions only)
   identity_ca.crl.pem       revocation list of the Identity CA (empty unless --revoke)
   governance.xml/.p7s       domain rules, signed by the Permissions CA

@@ -1,5 +1,5 @@
-// shoal-observer: records a distributed run (the run directory of DESIGN.md
-// section 6, the same files shoal-sim writes). Passive: it only reads.
+// shoal-observer: records a distributed run (the run directory of docs/runs.md,
+// the same files shoal-sim writes). Passive: it only reads.
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>

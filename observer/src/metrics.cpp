@@ -37,7 +37,7 @@ int count_lost_members(const RunInfo& info, const WorldState& last) {
 }  // namespace
 
 EnergyModel default_energy_model() {
-  // Mei et al. 2004 (Pioneer 3DX); see README, "Metrics".
+  // Mei et al. 2004 (Pioneer 3DX); see docs/runs.md, "Metrics".
   EnergyModel m;
   m.c4 = 7.4;
   m.c6 = 0.29;

@@ -1,4 +1,4 @@
-# deploy/bench.sh (issue 7): the quick mode runs and its table, JSON and SVG are well-formed.
+# deploy/bench.sh: the quick mode runs and its table, JSON and SVG are well-formed.
 # Speed targets belong to the benchmark's own table, not to this test.
 if(TARGET shoal-dds-harness AND TARGET shoal-bench-binn AND TARGET shoal-bench-sizes AND TARGET shoal-study)
   shoal_shell_test(bench_quick bench/quick.sh LABELS bench TIMEOUT 180)

@@ -1,4 +1,4 @@
-# Integration tests of the in-process runner shoal-sim (issue 2): --help,
+# Integration tests of the in-process runner shoal-sim: --help,
 # bad inputs exit 2 with file:line messages, byte-identical reruns, and each
 # of the paper's three scenarios ending with success. No processes are left
 # behind: shoal-sim runs in the foreground of each script.

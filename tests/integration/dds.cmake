@@ -1,4 +1,4 @@
-# Integration tests of the distributed runtime (issue 3). Each test reserves
+# Integration tests of the distributed runtime. Each test reserves
 # its own DDS domain id (lib.sh), so they may run in parallel.
 if(NOT SHOAL_BUILD_DDS)
   return()

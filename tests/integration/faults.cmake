@@ -1,4 +1,4 @@
-# Fault tests (issue 6): crashed and restarted processes, lost packets, faulty
+# Fault tests: crashed and restarted processes, lost packets, faulty
 # agents, malformed files and command lines. Each reserves its own DDS domain
 # (lib.sh) so they may run in parallel; each stops what it started.
 shoal_shell_test(faults_bad_files faults/bad_files.sh LABELS faults TIMEOUT 300)

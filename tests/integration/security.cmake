@@ -1,4 +1,4 @@
-# DDS-Security (issue 5): tests/integration/security/. Each makes its own CAs and reserves its own
+# DDS-Security: tests/integration/security/. Each makes its own CAs and reserves its own
 # domain. The probe-only tests need shoal-secure-probe; the runtime tests need shoal-world,
 # shoal-agent, shoal-observer and deploy/launch-local.sh with --secure, and fail (never skip)
 # without them.

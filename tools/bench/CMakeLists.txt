@@ -1,4 +1,4 @@
-# Benchmarks of issue 7 (deploy/bench.sh runs them and prints the table).
+# Benchmarks (deploy/bench.sh runs them and prints the table).
 #   shoal-bench-binn     BINN kernel vs the scalar reference loop (Google Benchmark)
 #   shoal-bench-sizes    mean serialized sample sizes of a run (for the bare DDS harness)
 if(NOT SHOAL_BUILD_BENCHMARKS)

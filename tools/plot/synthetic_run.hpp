@@ -21,7 +21,7 @@ struct SyntheticOptions {
 
 observer::RunRecord make_synthetic_run(const SyntheticOptions& opts = {});
 
-/// Writes `run` as a run directory in the format of /work/notes/run_info_schema.md
+/// Writes `run` as a run directory in the format of docs/runs.md
 /// (run_info.json, trajectories.csv, events.csv, obstacles.csv, landscapes.jsonl).
 /// A test fixture standing in for the observer's RunWriter.
 /// @throws std::runtime_error when a file cannot be written

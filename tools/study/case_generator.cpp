@@ -14,7 +14,7 @@
 namespace shoal::study {
 namespace {
 
-// Case constants (README, "Studies"): the paper's 70 x 70 m arena, 13 robots,
+// Case constants (docs/studies.md): the paper's 70 x 70 m arena, 13 robots,
 // R_s = 8 m, danger radius kCaseSafeDistance.
 constexpr double kArena = 70.0;
 constexpr int kRobots = 13;

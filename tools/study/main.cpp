@@ -1,4 +1,4 @@
-// shoal-study: the paper's comparison studies (README, "Studies").
+// shoal-study: the paper's comparison studies (docs/studies.md).
 // Thin: parses the command line and hands over to the subcommands.
 
 #include <CLI/CLI.hpp>

@@ -363,7 +363,7 @@ void table_one(Context& c) {
                               inside ? "the paper's value lies inside our 95 % interval (**agrees**)"
                                      : "the paper's value lies outside our 95 % interval (**differs**)"));
   }
-  pts.push_back(fmt::format("Proposed method: {} successful moving-obstacle runs (issue 4 asks for at least 29 of 30).",
+  pts.push_back(fmt::format("Proposed method: {} successful moving-obstacle runs (the target is at least 29 of 30).",
                             fmt::format("{} of {}", prop.successes, prop.runs)));
   for (const auto& m : std::vector<std::string>{"zhao", "novak", "berlinger"}) {
     const auto p = *paper_row(paper::kTableI, m);
@@ -908,7 +908,7 @@ void write_paper_report(const fs::path& study_dir, const PaperPlan& plan, const 
       "numbers). Cases are seeds 1–{} of the seeded generator for each family (13 robots, 70 × 70 m arena, R_s = 8 m, "
       "threat near a corner, obstacles across the way out). The numeric defaults were chosen on other seeds "
       "(1001–1030). The follower rules for cut-off robots were designed looking at failed runs among these cases "
-      "too, so these seeds are not untouched for them; the README gives their rates on fresh seeds (3001–3200). "
+      "too, so these seeds are not untouched for them; docs/studies.md gives their rates on fresh seeds (3001–3200). "
       "Every case is in `cases/`, every run in `runs/`, one row per run in `runs.csv`, "
       "every table also as CSV in `tables/`.",
       plan.cases, rows.size(), plan.cases));
@@ -939,9 +939,9 @@ void write_paper_report(const fs::path& study_dir, const PaperPlan& plan, const 
       "separately so other criteria can be applied to `runs.csv`.",
       "The baselines are implemented from their own papers and code where public (Berlinger: fberlinger/bluesim "
       "`fountain.py` and blueswarm `exp_LJpot.py`; Novák: abstract and summaries only, no equations; Zhao: only what "
-      "Li & Yang say of it); unknown constants are chosen as documented in the README's baseline section, not tuned "
+      "Li & Yang say of it); unknown constants are chosen as documented in docs/baselines.md, not tuned "
       "here. A baseline's failures are reported with their causes, not explained away.",
-      "The algorithm's open parameters (β, U, C_A, C_R, d_s, Δt, ...) are our choices (README, parameters); the paper's "
+      "The algorithm's open parameters (β, U, C_A, C_R, d_s, Δt, ...) are our choices (docs/algorithm.md, parameters); the paper's "
       "numbers come from its own, unknown choices. Tables II–III vary only A or μ around ours.",
       "Each run is deterministic: the spread in the tables is over cases, not over repetitions.",
   });

@@ -292,8 +292,8 @@ class Diagnosis {
       case X509_V_ERR_CERT_SIGNATURE_FAILURE:
       case X509_V_ERR_DEPTH_ZERO_SELF_SIGNED_CERT:
         add(files_.identity_certificate,
-            "identity certificate (issuer '" + name_rfc2253(X509_get_issuer_name(cert->get())) +
-                "') was not issued by the Identity CA '" + subject_of(cas.front().get()) + "'",
+            "identity certificate, issuer '" + name_rfc2253(X509_get_issuer_name(cert->get())) +
+                "', was not issued by the Identity CA '" + subject_of(cas.front().get()) + "'",
             "use the identity_ca.cert.pem of the directory the certificate came from");
         break;
       case X509_V_ERR_CERT_HAS_EXPIRED:

@@ -38,7 +38,7 @@ core_expect_exit2() {
 core_scenario_succeeds() {
   local name=$1
   local file=$SHOAL_SOURCE/deploy/scenarios/$name.yaml
-  [[ -f $file ]] || shoal_fail "$file is missing (issue 2 asks for it)"
+  [[ -f $file ]] || shoal_fail "$file is missing (one of the paper's three scenarios)"
   local rc=0
   "$SHOAL_BIN/shoal-sim" --scenario "$file" --out "$WORK/run" --log-level warn >"$WORK/out.txt" 2>&1 || rc=$?
   cat "$WORK/out.txt" >&2

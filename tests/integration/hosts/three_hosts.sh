@@ -31,7 +31,7 @@ for b in shoal-world shoal-agent shoal-observer; do [[ -x $SHOAL_BIN/$b ]] || fa
 [[ $mode == multicast ]] || command -v fast-discovery-server >/dev/null || fail "fast-discovery-server (fastdds-tools) is required"
 if [[ $secure == 1 ]]; then
   for b in shoal-world shoal-agent shoal-observer; do
-    "$SHOAL_BIN/$b" --help 2>&1 | grep -q -- '--secure' || fail "$b has no --secure option yet (issue 5)"
+    "$SHOAL_BIN/$b" --help 2>&1 | grep -q -- '--secure' || fail "$b has no --secure option (needed for DDS-Security)"
   done
 fi
 

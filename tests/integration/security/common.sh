@@ -112,10 +112,10 @@ require_secure_runtime() {
   for b in shoal-world shoal-agent shoal-observer; do
     [[ -x $SHOAL_BIN/$b ]] || fail "$SHOAL_BIN/$b is not built: this test needs the distributed runtime"
     "$SHOAL_BIN/$b" --help 2>&1 | grep -q -- '--secure' ||
-      fail "$b has no --secure option yet: this test needs the runtime with DDS-Security (issue 5)"
+      fail "$b has no --secure option yet: this test needs the runtime with DDS-Security"
   done
   "$SHOAL_SOURCE/deploy/launch-local.sh" --help 2>&1 | grep -q -- '--secure' ||
-    fail "deploy/launch-local.sh has no --secure option yet: this test needs it (issue 5)"
+    fail "deploy/launch-local.sh has no --secure option yet: this test needs it"
 }
 
 # launch NAME ARGS...: one distributed run through deploy/launch-local.sh on our domain, its run

@@ -73,7 +73,7 @@ sed -e 's#<not_before>[^<]*</not_before>#<not_before>2020-01-01T00:00:00</not_be
 sign_real "$bad/expired.xml" "$bad/expired-permissions.p7s" -text
 broken expired-permissions "permissions expired" --permissions "$bad/expired-permissions.p7s"
 
-# --- identity certificate past its validity (issued by the real Identity CA with dates in 2020)
+# --- identity certificate past its validity (signed by the real Identity CA with dates in 2020)
 cat >"$bad/ca.cnf" <<EOF
 [ ca ]
 default_ca = old

@@ -18,7 +18,7 @@ try() {
   expect "$out" '.participant.created' "$identity: secure participant created"
 }
 
-# --- the attack of the issue
+# --- the attack: agent 2 on agent 1's topics
 try agent_2 "$WORK/attack.json" --read shoal/agent/1/sensor --write shoal/agent/1/cmd
 expect "$WORK/attack.json" '.readers[0].created == false' "agent_2 cannot create a reader on shoal/agent/1/sensor"
 expect "$WORK/attack.json" '.writers[0].created == false' "agent_2 cannot create a writer on shoal/agent/1/cmd"

@@ -1,5 +1,5 @@
 #pragma once
-// The isolation rules of DESIGN.md section 1, checked on a discovery graph:
+// The isolation rules of the design (docs/design.md), checked on a discovery graph:
 // agent i has exactly one reader (shoal/agent/i/sensor) and one writer
 // (shoal/agent/i/cmd), plus shoal/agent/i/debug when it runs with --debug;
 // the world reads only commands; the observer writes nothing. Pure: no DDS.

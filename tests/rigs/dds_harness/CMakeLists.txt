@@ -1,4 +1,4 @@
-# shoal-dds-harness: a bare Fast DDS lock-step harness (issue 7). One world,
+# shoal-dds-harness: a bare Fast DDS lock-step harness for deploy/bench.sh. One world,
 # one optional observer and one process per agent, per-agent topics, the
 # message sizes and QoS profiles of shoal, and no shoal code: it links only
 # Fast DDS, so deploy/bench.sh can show what the middleware alone costs.

@@ -1,4 +1,4 @@
-# Fuzz targets (issue 6): the agent controller driven by random SensorViews,
+# Fuzz targets: the agent controller driven by random SensorViews,
 # the scenario loader and the parameters loader.
 #  - shoal_fuzz_targets + shoal-fuzz-replay: any compiler; runs corpus files
 #    and generated inputs (CI without clang).

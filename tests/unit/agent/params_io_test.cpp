@@ -222,12 +222,12 @@ TEST(ParamsCanonical, GivenTheCanonicalText_WhenInspected_ThenEveryParameterAppe
 const std::filesystem::path kDefaultParams = std::filesystem::path(SHOAL_SOURCE_DIR) / "deploy/params/default.yaml";
 
 TEST(ParamsFile, GivenTheShippedDefaultYaml_WhenLoaded_ThenItIsValid) {
-  ASSERT_TRUE(std::filesystem::exists(kDefaultParams)) << kDefaultParams << " is missing (issue 2 asks for it)";
+  ASSERT_TRUE(std::filesystem::exists(kDefaultParams)) << kDefaultParams << " is missing (the default parameters every program loads)";
   EXPECT_NO_THROW(load_params(kDefaultParams));
 }
 
 TEST(ParamsFile, GivenTheShippedDefaultYaml_WhenLoaded_ThenItHoldsTheBuiltInDefaults) {
-  ASSERT_TRUE(std::filesystem::exists(kDefaultParams)) << kDefaultParams << " is missing (issue 2 asks for it)";
+  ASSERT_TRUE(std::filesystem::exists(kDefaultParams)) << kDefaultParams << " is missing (the default parameters every program loads)";
   EXPECT_EQ(to_canonical_yaml(load_params(kDefaultParams)), to_canonical_yaml(AgentParams{}));
 }
 

@@ -103,7 +103,7 @@ TEST(ScenarioLoader, GivenThePapersStaticScenario_WhenLoaded_ThenItHasThirteenRo
 
 TEST(ScenarioLoader, GivenThePapersMovingScenario_WhenLoaded_ThenSomeObstacleMoves) {
   const auto file = kScenarios / "moving.yaml";
-  ASSERT_TRUE(std::filesystem::exists(file)) << file << " is missing (issue 2: Fig. 5)";
+  ASSERT_TRUE(std::filesystem::exists(file)) << file << " is missing (the scenario of the paper's Fig. 5)";
   const Scenario s = load_scenario(file);
   EXPECT_TRUE(std::any_of(s.obstacles.begin(), s.obstacles.end(), [](const ObstacleInfo& o) { return o.vx < 0.0; }))
       << "an obstacle that moves left across the escape route";
@@ -111,7 +111,7 @@ TEST(ScenarioLoader, GivenThePapersMovingScenario_WhenLoaded_ThenSomeObstacleMov
 
 TEST(ScenarioLoader, GivenThePapersNewThreatsScenario_WhenLoaded_ThenThreatsAppearAt25And41Seconds) {
   const auto file = kScenarios / "new-threats.yaml";
-  ASSERT_TRUE(std::filesystem::exists(file)) << file << " is missing (issue 2: Fig. 6)";
+  ASSERT_TRUE(std::filesystem::exists(file)) << file << " is missing (the scenario of the paper's Fig. 6)";
   const Scenario s = load_scenario(file);
   std::vector<double> times;
   for (const auto& t : s.threats) times.push_back(t.appear_at_s);

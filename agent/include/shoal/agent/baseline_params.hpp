@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the two standalone baselines (issue 4). Each default names its
+// Parameters of the two standalone baselines (novak, berlinger). Each default names its
 // source: "paper" = the baseline's own paper or code, "scaled" = a value of the
 // baseline's code mapped to our units (one length scale, see below), "ours" =
 // not published, chosen here and why. V_max, R_d and d_s are not repeated here:

@@ -92,7 +92,7 @@ struct WorldState {
   std::vector<ObstaclePosition> moving_obstacles;
   std::vector<WorldEvent> events;           ///< what happened during this step
   /// The world's judgment: every robot not lost is at least d_s from every
-  /// threat that has appeared (README, "Metrics").
+  /// threat that has appeared (docs/runs.md, "Metrics").
   bool escaped = false;
 };
 

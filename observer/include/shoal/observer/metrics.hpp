@@ -1,5 +1,5 @@
 #pragma once
-// The run's metrics, computed from ground truth only (README, "Metrics").
+// The run's metrics, computed from ground truth only (docs/runs.md, "Metrics").
 
 #include <cstdint>
 #include <map>
@@ -11,7 +11,7 @@
 namespace shoal::observer {
 
 /// Mobile-robot power model P(v, a) = c1 v^2 + c2 v a + c3 a^2 + c4 v + c5 a + c6 [W]
-/// (Mei et al. 2004 form; coefficients in README). a is |dv/dt|.
+/// (Mei et al. 2004 form; coefficients in docs/runs.md). a is |dv/dt|.
 struct EnergyModel {
   double c1 = 0.0, c2 = 0.0, c3 = 0.0, c4 = 0.0, c5 = 0.0, c6 = 0.0;
   double power(double v, double a) const {

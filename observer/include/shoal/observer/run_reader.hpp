@@ -1,6 +1,5 @@
 #pragma once
-// Reads a run directory (README, "Run directory"; file formats in
-// /work/notes/run_info_schema.md) back into a RunRecord, so a finished run's
+// Reads a run directory (file formats in docs/runs.md) back into a RunRecord, so a finished run's
 // pictures can be drawn again without re-running it.
 
 #include <filesystem>

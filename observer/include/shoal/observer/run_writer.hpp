@@ -1,5 +1,5 @@
 #pragma once
-// Writes a run directory (README, "Run directory") as the steps arrive:
+// Writes a run directory (docs/runs.md) as the steps arrive:
 // scenario.yaml, run_info.json; trajectories.csv, events.csv, obstacles.csv
 // (moving obstacles) and landscapes.jsonl (debug) are appended and flushed
 // per step, so nothing received is lost if the process dies; summary.json
