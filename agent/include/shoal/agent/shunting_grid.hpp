@@ -51,7 +51,6 @@ class ShuntingGrid {
     input_.setZero();
     input_changed_ = true;
   }
-  void reset() { x_.setZero(); }
 
   /// Activity as a width x height array (ix, iy), without the padding.
   Eigen::ArrayXXd activity_array() const { return x_.block(1, 1, width_, height_); }

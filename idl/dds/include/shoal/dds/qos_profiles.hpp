@@ -8,7 +8,9 @@
 namespace shoal::dds::profiles {
 
 inline constexpr const char* kParticipant = "shoal_participant";
-/// shoal/agent/<id>/sensor and /cmd: reliable, volatile, keep-last.
+/// shoal/agent/<id>/sensor and /cmd: best-effort, volatile, keep-last 1. In
+/// lock-step shoal repairs a loss itself (the world sends a late view again,
+/// an agent answers a repeated view with the same command).
 inline constexpr const char* kControlWriter = "shoal_control_writer";
 inline constexpr const char* kControlReader = "shoal_control_reader";
 /// The observer's topics (state, run, end, debug): reliable, transient-local, keep-all.
