@@ -26,6 +26,24 @@ std::string security_identity(std::string_view name) {
   throw DdsError("--secure: participant " + std::string(name) + " has no identity in a shoal credentials directory");
 }
 
+std::vector<Property> plugin_properties(const security::SecurityFiles& files, bool access_control) {
+  std::vector<Property> props{
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", uri(files.identity_ca)},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(files.identity_certificate)},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", uri(files.private_key)},
+  };
+  if (files.identity_crl) props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_crl", uri(*files.identity_crl));
+  if (access_control) {
+    props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", uri(files.permissions_ca));
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", uri(files.governance));
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", uri(files.permissions));
+  }
+  props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  return props;
+}
+
 std::vector<Property> security_properties(const SecurityOptions& options, std::string_view participant_name) {
   if (!options.enabled()) return {};
   const std::string identity = security_identity(participant_name);
@@ -34,21 +52,9 @@ std::vector<Property> security_properties(const SecurityOptions& options, std::s
                         f.permissions}) {
     require_file(p, identity);
   }
-  std::vector<Property> props{
-      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
-      {"dds.sec.auth.builtin.PKI-DH.identity_ca", uri(f.identity_ca)},
-      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(f.identity_certificate)},
-      {"dds.sec.auth.builtin.PKI-DH.private_key", uri(f.private_key)},
-  };
-  if (f.identity_crl && std::filesystem::is_regular_file(*f.identity_crl)) {
-    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_crl", uri(*f.identity_crl));
-  }
-  props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
-  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", uri(f.permissions_ca));
-  props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", uri(f.governance));
-  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", uri(f.permissions));
-  props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
-  return props;
+  security::SecurityFiles present = f;
+  if (present.identity_crl && !std::filesystem::is_regular_file(*present.identity_crl)) present.identity_crl.reset();
+  return plugin_properties(present);
 }
 
 std::string diagnose_security(const SecurityOptions& options, std::string_view participant_name,

@@ -1,6 +1,6 @@
 #pragma once
-// The Fast DDS 2.9 property names of the builtin security plugins (PKI-DH, Access-Permissions,
-// AES-GCM-GMAC), filled from a participant's security files.
+// The DDS runtime's security properties (shoal/dds/security.hpp) as the PropertyPolicy the
+// probe's participant takes.
 
 #include "shoal/security/security_files.hpp"
 

@@ -73,5 +73,27 @@ TEST_F(CredentialsDir, GivenAnIdentityWithoutFilesThenSecurityRefusesToStart) {
   EXPECT_THROW(properties("shoal-agent-3"), DdsError);
 }
 
+TEST(PluginProperties, GivenNoAccessControlThenOnlyAuthenticationAndCryptoAreConfigured) {
+  security::SecurityFiles files = security::files_for_identity("/creds", "agent_1");
+  files.identity_crl.reset();
+  std::map<std::string, std::string> p;
+  for (auto& [k, v] : plugin_properties(files, /*access_control=*/false)) p[k] = v;
+  EXPECT_EQ(p.at("dds.sec.auth.plugin"), "builtin.PKI-DH");
+  EXPECT_EQ(p.at("dds.sec.auth.builtin.PKI-DH.private_key"), "file:///creds/agent_1/key.pem");
+  EXPECT_EQ(p.at("dds.sec.crypto.plugin"), "builtin.AES-GCM-GMAC");
+  EXPECT_FALSE(p.contains("dds.sec.access.plugin"));
+  EXPECT_FALSE(p.contains("dds.sec.access.builtin.Access-Permissions.permissions"));
+  EXPECT_FALSE(p.contains("dds.sec.auth.builtin.PKI-DH.identity_crl"));
+}
+
+TEST(PluginProperties, GivenACrlThenItAndTheAccessControlPluginAreConfigured) {
+  security::SecurityFiles files = security::files_for_identity("/creds", "agent_1");
+  files.identity_crl = "/creds/identity_ca.crl.pem";
+  std::map<std::string, std::string> p;
+  for (auto& [k, v] : plugin_properties(files)) p[k] = v;
+  EXPECT_EQ(p.at("dds.sec.auth.builtin.PKI-DH.identity_crl"), "file:///creds/identity_ca.crl.pem");
+  EXPECT_EQ(p.at("dds.sec.access.plugin"), "builtin.Access-Permissions");
+}
+
 }  // namespace
 }  // namespace shoal::dds

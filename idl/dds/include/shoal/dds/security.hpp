@@ -1,9 +1,8 @@
 #pragma once
 // DDS-Security from a credentials directory (deploy/security/make-credentials.sh
 // layout): the participant's name selects its identity, and the directory's
-// files become the dds.sec.* properties of Fast DDS 2.9.1 (FACTS.md,
-// "DDS-Security in Debian's 2.9.1"). Security never degrades silently: a bad
-// directory fails the process.
+// files become the dds.sec.* properties of Fast DDS 2.9.1 (docs/security.md).
+// Security never degrades silently: a bad directory fails the process.
 
 #include <cstdint>
 #include <filesystem>
@@ -11,6 +10,8 @@
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "shoal/security/security_files.hpp"
 
 namespace shoal::dds {
 
@@ -27,8 +28,16 @@ using Property = std::pair<std::string, std::string>;
 /// @throws DdsError for any other name
 std::string security_identity(std::string_view participant_name);
 
-/// The dds.sec.* properties (file:// URIs, absolute) for `participant_name`;
-/// none when security is off.
+/// The dds.sec.* properties of Fast DDS's builtin plugins (PKI-DH,
+/// Access-Permissions, AES-GCM-GMAC) for `files`, as file:// URIs (absolute):
+/// the CRL when `files.identity_crl` is set, and the local access-control
+/// plugin unless `access_control` is false (the secure probe leaves it out to
+/// play an attacker). Checks no file.
+std::vector<Property> plugin_properties(const security::SecurityFiles& files, bool access_control = true);
+
+/// The dds.sec.* properties for `participant_name` (plugin_properties of its
+/// identity's files; the CRL only when the file exists); none when security
+/// is off.
 /// @throws DdsError when a file the identity needs is missing
 std::vector<Property> security_properties(const SecurityOptions& options, std::string_view participant_name);
 
