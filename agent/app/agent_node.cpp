@@ -79,36 +79,19 @@ void AgentNode::rejoin_if_handshake_stalled() {
   join();
 }
 
-void AgentNode::stop() { finish(dds::kExitInterrupted); }
-
-void AgentNode::finish(int exit_code) {
-  std::lock_guard lock(state_mutex_);
-  if (!exit_code_) exit_code_ = exit_code;
-  state_changed_.notify_all();
-}
+void AgentNode::stop() { session_.interrupt(); }
 
 int AgentNode::run() {
   wire::Command announce = hello(config_.id, method_name_, params_digest_);
-  const auto begin = std::chrono::steady_clock::now();
-  const auto give_up = begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                   std::chrono::duration<double>(config_.start_timeout_s));
-  std::unique_lock lock(state_mutex_);
-  while (!got_view_ && !exit_code_) {
-    if (config_.start_timeout_s > 0 && std::chrono::steady_clock::now() >= give_up) {
-      spdlog::error("no view from the world within {:.1f} s (start timeout{})", config_.start_timeout_s,
-                    world_seen_ ? "; the world is there but sends nothing to this id" : "; no world found");
-      exit_code_ = dds::kExitFailure;
-      break;
-    }
-    lock.unlock();
+  session_.wait_for_first_view(std::chrono::duration<double>(config_.start_timeout_s), kHelloPeriod, [&] {
     rejoin_if_handshake_stalled();  // before the first view only: nothing is lost
     cmd_writer_->write(&announce);
-    lock.lock();
-    state_changed_.wait_for(lock, kHelloPeriod, [&] { return got_view_ || exit_code_.has_value(); });
+  });
+  if (session_.state() == dds::AgentSession::State::StartTimedOut) {
+    spdlog::error("no view from the world within {:.1f} s (start timeout{})", config_.start_timeout_s,
+                  session_.world_seen() ? "; the world is there but sends nothing to this id" : "; no world found");
   }
-  state_changed_.wait(lock, [&] { return exit_code_.has_value(); });
-  const int code = *exit_code_;
-  lock.unlock();
+  const int code = session_.wait_until_over();
 
   {
     std::lock_guard step_lock(step_mutex_);
@@ -136,7 +119,7 @@ void AgentNode::answer_views(fdds::DataReader* reader) {
     if (!info.valid_data) continue;
     if (sample.kind() == wire::VIEW_END) {
       spdlog::info("end of run at step {}: {}", sample.step(), sample.end_reason());
-      finish(dds::kExitOk);
+      session_.end_marker_arrived();
       return;
     }
     if (last_answer_ && sample.step() == last_answer_->step()) {
@@ -145,11 +128,9 @@ void AgentNode::answer_views(fdds::DataReader* reader) {
     }
     if (last_answer_ && sample.step() < last_answer_->step()) continue;  // older than the one answered
     const SensorView view = from_wire(sample);
-    if (views_++ == 0) {
+    ++views_;
+    if (session_.view_arrived()) {
       spdlog::info("first view: step {}, at ({:.3f}, {:.3f})", view.step, view.self.x, view.self.y);
-      std::lock_guard lock(state_mutex_);
-      got_view_ = true;
-      state_changed_.notify_all();
     }
     if (recorder_) recorder_->record(view);
     wire::Command answer = to_wire(controller_->step(view));
@@ -166,27 +147,19 @@ void AgentNode::answer_views(fdds::DataReader* reader) {
 }
 
 void AgentNode::on_subscription_matched(fdds::DataReader* reader, const fdds::SubscriptionMatchedStatus& status) {
-  {
-    std::lock_guard lock(state_mutex_);
-    if (status.current_count > 0) {
-      world_seen_ = true;
-      spdlog::debug("sensor topic matched the world");
-      return;
-    }
-    if (!world_seen_ || exit_code_) return;
+  if (status.current_count > 0) {
+    session_.world_matched();
+    spdlog::debug("sensor topic matched the world");
+    return;
   }
+  if (!session_.world_left()) return;
   // The world is gone. An end marker it sent may still wait in the reader
   // (discovery runs on another thread than data): answer what is left first.
   {
     std::lock_guard step_lock(step_mutex_);
     answer_views(reader);
   }
-  std::lock_guard lock(state_mutex_);
-  if (!exit_code_) {
-    spdlog::error("the world vanished before the end of the run");
-    exit_code_ = dds::kExitFailure;
-    state_changed_.notify_all();
-  }
+  if (session_.world_lost()) spdlog::error("the world vanished before the end of the run");
 }
 
 }  // namespace shoal::agent_app

@@ -3,7 +3,6 @@
 // writer (its own cmd topic) and, with --debug, one debug writer. Each view
 // is answered on the DDS receive thread (no thread hop in the lock-step path).
 
-#include <condition_variable>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -16,6 +15,7 @@
 
 #include "shoal/agent/controller.hpp"
 #include "shoal/agent/params.hpp"
+#include "shoal/dds/agent_session.hpp"
 #include "shoal/dds/participant.hpp"
 #include "view_recorder.hpp"
 
@@ -50,7 +50,6 @@ class AgentNode : public eprosima::fastdds::dds::DataReaderListener {
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
   /// Takes and answers every waiting view; the caller holds step_mutex_.
   void answer_views(eprosima::fastdds::dds::DataReader* reader);
-  void finish(int exit_code);
   /// Creates the participant and the agent's endpoints.
   void join();
   void leave();
@@ -64,11 +63,7 @@ class AgentNode : public eprosima::fastdds::dds::DataReaderListener {
   std::optional<ViewRecorder> recorder_;
 
   std::mutex step_mutex_;  ///< serialises views (receive threads may differ per transport)
-  std::mutex state_mutex_;
-  std::condition_variable state_changed_;
-  bool got_view_ = false;
-  bool world_seen_ = false;
-  std::optional<int> exit_code_;
+  dds::AgentSession session_;
   std::int64_t views_ = 0;
   int rejoins_ = 0;  ///< rejoins because no authenticated world appeared (not stalls)
   /// The answer to the latest view. The world sends a view again when its

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "agent_node.hpp"
@@ -11,7 +12,7 @@
 #include "shoal/contract/topics.hpp"
 #include "shoal/dds/common_options.hpp"
 #include "shoal/dds/exit_codes.hpp"
-#include "shoal/dds/run_guarded.hpp"
+#include "shoal/dds/process_main.hpp"
 #include "shoal/dds/stop_signal.hpp"
 
 namespace shoal {
@@ -46,11 +47,7 @@ int run(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   dds::add_common_options(app, common);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? dds::kExitOk : dds::kExitUsage;
-  }
+  if (const auto code = dds::parse_command_line(app, argc, argv)) return *code;
 
   dds::init_logging("agent-" + std::to_string(id), common.log_level);
   agent_app::AgentConfig config;
@@ -84,16 +81,13 @@ int run(int argc, char** argv) {
   config.start_timeout_s = start_timeout_s;
   if (!record_views.empty()) config.record_views = record_views;
 
-  return dds::run_guarded([&] {
-    const auto participant = dds::participant_options(common, topics::agent_participant(id));
-    agent_app::AgentNode node(std::move(config), participant);
-    const auto handler = stop_signal.on_stop([&node](int sig) {
-      spdlog::warn("signal {}: stopping", sig);
-      node.stop();
-    });
-    spdlog::info("agent {} ({}) on domain {}", id, method_name, common.domain_id);
-    return node.run();
-  });
+  return dds::run_agent_node(
+      stop_signal,
+      [&] {
+        return agent_app::AgentNode(std::move(config),
+                                    dds::participant_options(common, topics::agent_participant(id)));
+      },
+      fmt::format("agent {} ({}) on domain {}", id, method_name, common.domain_id));
 }
 
 }  // namespace

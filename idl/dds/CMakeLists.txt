@@ -1,8 +1,10 @@
 # shoal::dds_runtime: the DDS runtime the shoal processes share (participant
 # from QoS profiles, transports, the security entry point and the diagnosis
-# of a refused secure participant, signals, common options, the wire enums).
+# of a refused secure participant, signals, common options, the wire enums,
+# the session of an agent process).
 find_package(tinyxml2 REQUIRED)
 add_library(shoal_dds_runtime STATIC
+  src/agent_session.cpp
   src/common_options.cpp
   src/discovery_log.cpp
   src/participant.cpp

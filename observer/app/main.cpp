@@ -8,6 +8,7 @@
 #include "shoal/contract/topics.hpp"
 #include "shoal/dds/common_options.hpp"
 #include "shoal/dds/exit_codes.hpp"
+#include "shoal/dds/process_main.hpp"
 #include "shoal/dds/run_guarded.hpp"
 #include "shoal/dds/stop_signal.hpp"
 
@@ -22,11 +23,7 @@ int run(int argc, char** argv) {
   std::string out_dir;
   app.add_option("--out", out_dir, "run directory to write")->required();
   dds::add_common_options(app, common);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? dds::kExitOk : dds::kExitUsage;
-  }
+  if (const auto code = dds::parse_command_line(app, argc, argv)) return *code;
   dds::init_logging("observer", common.log_level);
 
   return dds::run_guarded([&] {

@@ -61,6 +61,7 @@ if(SHOAL_BUILD_DDS)
     SOURCES
       dds/wire_roundtrip_test.cpp
       dds/security_test.cpp
+      dds/agent_session_test.cpp
       ${PROJECT_SOURCE_DIR}/world/app/agent_inbox.cpp
       ${PROJECT_SOURCE_DIR}/world/app/agent_inbox_test.cpp
       ${PROJECT_SOURCE_DIR}/tests/rigs/audit/audit_rules_test.cpp

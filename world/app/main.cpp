@@ -11,6 +11,7 @@
 #include "shoal/contract/topics.hpp"
 #include "shoal/dds/common_options.hpp"
 #include "shoal/dds/exit_codes.hpp"
+#include "shoal/dds/process_main.hpp"
 #include "shoal/dds/run_guarded.hpp"
 #include "shoal/dds/stop_signal.hpp"
 #include "shoal/world/scenario_loader.hpp"
@@ -54,11 +55,7 @@ int run(int argc, char** argv) {
   app.add_option("--out", out_dir, "run directory: the world writes world.json there");
   app.add_flag("--list-robots", list_robots, "print the scenario's robot ids, one per line, and exit");
   dds::add_common_options(app, common);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? dds::kExitOk : dds::kExitUsage;
-  }
+  if (const auto code = dds::parse_command_line(app, argc, argv)) return *code;
   loop.realtime = realtime;
   dds::init_logging("world", common.log_level);
 

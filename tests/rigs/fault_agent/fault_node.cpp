@@ -19,7 +19,6 @@ namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
-using Clock = std::chrono::steady_clock;
 
 constexpr auto kHelloPeriod = std::chrono::milliseconds(200);
 
@@ -40,36 +39,19 @@ FaultNode::~FaultNode() {
   participant_.reset();
 }
 
-void FaultNode::stop() { finish(dds::kExitInterrupted); }
-
-void FaultNode::finish(int exit_code) {
-  std::lock_guard lock(state_mutex_);
-  if (!exit_code_) exit_code_ = exit_code;
-  state_changed_.notify_all();
-}
+void FaultNode::stop() { session_.interrupt(); }
 
 int FaultNode::run() {
   // The hello of shoal-agent with the proposed method and these parameters,
   // so the world sees nothing unusual before the first view.
   wire::Command announce = agent_app::hello(config_.id, "proposed", agent::params_sha256(config_.params));
-  const auto give_up = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                          std::chrono::duration<double>(config_.start_timeout_s));
-  std::unique_lock lock(state_mutex_);
-  while (!got_view_ && !exit_code_) {
-    if (Clock::now() >= give_up) {
-      spdlog::error("no view within {:.1f} s{}", config_.start_timeout_s,
-                    world_seen_ ? " (the world is there)" : " (no world on this robot's sensor topic)");
-      exit_code_ = dds::kExitFailure;
-      break;
-    }
-    lock.unlock();
-    cmd_writer_->write(&announce);
-    lock.lock();
-    state_changed_.wait_for(lock, kHelloPeriod, [&] { return got_view_ || exit_code_.has_value(); });
+  session_.wait_for_first_view(std::chrono::duration<double>(config_.start_timeout_s), kHelloPeriod,
+                               [&] { cmd_writer_->write(&announce); });
+  if (session_.state() == dds::AgentSession::State::StartTimedOut) {
+    spdlog::error("no view within {:.1f} s{}", config_.start_timeout_s,
+                  session_.world_seen() ? " (the world is there)" : " (no world on this robot's sensor topic)");
   }
-  state_changed_.wait(lock, [&] { return exit_code_.has_value(); });
-  const int code = *exit_code_;
-  lock.unlock();
+  const int code = session_.wait_until_over();
   std::lock_guard step_lock(step_mutex_);
   spdlog::info("fault agent {} done after {} views, {} answered with a fault (exit {})", config_.id, views_, faulty_,
                code);
@@ -84,7 +66,7 @@ void FaultNode::on_data_available(fdds::DataReader* reader) {
     if (!info.valid_data) continue;
     if (sample.kind() == wire::VIEW_END) {
       spdlog::info("end of run at step {}: {}", sample.step(), sample.end_reason());
-      finish(dds::kExitOk);
+      session_.end_marker_arrived();
       return;
     }
     if (answered_step_ >= 0 && sample.step() == answered_step_) {
@@ -93,11 +75,9 @@ void FaultNode::on_data_available(fdds::DataReader* reader) {
     }
     if (sample.step() < answered_step_) continue;  // older than the one answered
     const SensorView view = agent_app::from_wire(sample);
-    if (views_++ == 0) {
+    ++views_;
+    if (session_.view_arrived()) {
       spdlog::info("first view: step {}, at ({:.3f}, {:.3f})", view.step, view.self.x, view.self.y);
-      std::lock_guard lock(state_mutex_);
-      got_view_ = true;
-      state_changed_.notify_all();
     }
     answered_step_ = view.step;
     if (config_.impostor) {
@@ -122,16 +102,11 @@ void FaultNode::on_data_available(fdds::DataReader* reader) {
 }
 
 void FaultNode::on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) {
-  std::lock_guard lock(state_mutex_);
   if (status.current_count > 0) {
-    world_seen_ = true;
+    session_.world_matched();
     return;
   }
-  if (world_seen_ && !exit_code_) {
-    spdlog::error("the world vanished before the end of the run");
-    exit_code_ = dds::kExitFailure;
-    state_changed_.notify_all();
-  }
+  if (session_.world_left() && session_.world_lost()) spdlog::error("the world vanished before the end of the run");
 }
 
 }  // namespace shoal::fault_agent

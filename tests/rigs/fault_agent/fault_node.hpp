@@ -4,7 +4,6 @@
 // with the messages of its fault plan. As an impostor it ignores what it
 // senses and drives the robot at full speed.
 
-#include <condition_variable>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -16,6 +15,7 @@
 #include "fault_plan.hpp"
 #include "shoal/agent/controller.hpp"
 #include "shoal/agent/params.hpp"
+#include "shoal/dds/agent_session.hpp"
 #include "shoal/dds/participant.hpp"
 
 namespace shoal::fault_agent {
@@ -46,16 +46,11 @@ class FaultNode : public eprosima::fastdds::dds::DataReaderListener {
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
   void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
-  void finish(int exit_code);
 
   FaultConfig config_;
   std::unique_ptr<agent::Controller> controller_;
   std::mutex step_mutex_;
-  std::mutex state_mutex_;
-  std::condition_variable state_changed_;
-  bool got_view_ = false;
-  bool world_seen_ = false;
-  std::optional<int> exit_code_;
+  dds::AgentSession session_;  ///< the same session as shoal-agent's
   std::int64_t views_ = 0;
   std::int64_t faulty_ = 0;  ///< views answered with a fault
   /// What the latest view was answered with. The world sends a view again

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "fault_node.hpp"
@@ -13,7 +14,7 @@
 #include "shoal/contract/topics.hpp"
 #include "shoal/dds/common_options.hpp"
 #include "shoal/dds/exit_codes.hpp"
-#include "shoal/dds/run_guarded.hpp"
+#include "shoal/dds/process_main.hpp"
 #include "shoal/dds/stop_signal.hpp"
 
 namespace shoal {
@@ -44,11 +45,7 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   dds::add_common_options(app, common);
   impostor->excludes(app.get_option("--faults"));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? dds::kExitOk : dds::kExitUsage;
-  }
+  if (const auto code = dds::parse_command_line(app, argc, argv)) return *code;
   dds::init_logging("fault-agent-" + std::to_string(config.id), common.log_level);
 
   std::stringstream names(fault_list);
@@ -69,16 +66,13 @@ int run(int argc, char** argv) {
     return dds::kExitUsage;
   }
 
-  return dds::run_guarded([&] {
-    fault_agent::FaultNode node(config, dds::participant_options(common, topics::agent_participant(config.id)));
-    const auto handler = stop_signal.on_stop([&node](int sig) {
-      spdlog::warn("signal {}: stopping", sig);
-      node.stop();
-    });
-    spdlog::info("fault agent {} on domain {}: {}", config.id, common.domain_id,
-                 config.impostor ? "impostor" : (fault_list.empty() ? "honest" : fault_list));
-    return node.run();
-  });
+  return dds::run_agent_node(
+      stop_signal,
+      [&] {
+        return fault_agent::FaultNode(config, dds::participant_options(common, topics::agent_participant(config.id)));
+      },
+      fmt::format("fault agent {} on domain {}: {}", config.id, common.domain_id,
+                  config.impostor ? "impostor" : (fault_list.empty() ? "honest" : fault_list)));
 }
 
 }  // namespace

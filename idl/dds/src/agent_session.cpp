@@ -1,0 +1,94 @@
+#include "shoal/dds/agent_session.hpp"
+
+#include "shoal/dds/exit_codes.hpp"
+
+namespace shoal::dds {
+
+AgentSession::State AgentSession::state() const {
+  std::lock_guard lock(mutex_);
+  return state_;
+}
+
+bool AgentSession::world_seen() const {
+  std::lock_guard lock(mutex_);
+  return world_seen_;
+}
+
+std::optional<int> AgentSession::exit_code() const {
+  std::lock_guard lock(mutex_);
+  switch (state_) {
+    case State::WaitingForWorld:
+    case State::Answering: return std::nullopt;
+    case State::Ended: return kExitOk;
+    case State::WorldLost:
+    case State::StartTimedOut: return kExitFailure;
+    case State::Interrupted: return kExitInterrupted;
+  }
+  return kExitFailure;
+}
+
+void AgentSession::become(State s) {
+  state_ = s;
+  changed_.notify_all();
+}
+
+bool AgentSession::view_arrived() {
+  std::lock_guard lock(mutex_);
+  if (state_ != State::WaitingForWorld) return false;
+  become(State::Answering);
+  return true;
+}
+
+void AgentSession::end_marker_arrived() {
+  std::lock_guard lock(mutex_);
+  if (!over()) become(State::Ended);
+}
+
+void AgentSession::world_matched() {
+  std::lock_guard lock(mutex_);
+  world_seen_ = true;
+}
+
+bool AgentSession::world_left() const {
+  std::lock_guard lock(mutex_);
+  return world_seen_ && !over();
+}
+
+bool AgentSession::world_lost() {
+  std::lock_guard lock(mutex_);
+  if (over()) return false;
+  become(State::WorldLost);
+  return true;
+}
+
+void AgentSession::interrupt() {
+  std::lock_guard lock(mutex_);
+  if (!over()) become(State::Interrupted);
+}
+
+void AgentSession::wait_for_first_view(std::chrono::duration<double> start_timeout, std::chrono::milliseconds period,
+                                       const std::function<void()>& announce) {
+  using Clock = std::chrono::steady_clock;
+  const auto give_up = Clock::now() + std::chrono::duration_cast<Clock::duration>(start_timeout);
+  std::unique_lock lock(mutex_);
+  while (state_ == State::WaitingForWorld) {
+    if (start_timeout.count() > 0 && Clock::now() >= give_up) {
+      become(State::StartTimedOut);
+      break;
+    }
+    lock.unlock();
+    announce();
+    lock.lock();
+    changed_.wait_for(lock, period, [&] { return state_ != State::WaitingForWorld; });
+  }
+}
+
+int AgentSession::wait_until_over() {
+  {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return over(); });
+  }
+  return *exit_code();
+}
+
+}  // namespace shoal::dds
