@@ -4,6 +4,7 @@ add_library(shoal_world
   src/random_placement.cpp
   src/spatial_grid.cpp
   src/world.cpp
+  src/shape.cpp
 )
 add_library(shoal::world ALIAS shoal_world)
 target_include_directories(shoal_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

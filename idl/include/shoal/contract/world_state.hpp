@@ -12,14 +12,48 @@
 
 namespace shoal {
 
-struct ObstacleInfo {
-  double x = 0.0;       ///< initial centre [m]
-  double y = 0.0;
-  double radius = 0.0;  ///< [m]
-  double vx = 0.0;      ///< constant velocity [m/s] (0 for static)
-  double vy = 0.0;
-  bool bounce = false;  ///< reflects at the arena walls
+/// The outline kinds of an obstacle (docs/world.md). A box, rotated or not,
+/// is a Polygon with four vertices.
+enum class ShapeKind : std::uint8_t {
+  Circle = 0,   ///< centre (x, y), radius
+  Polygon = 1,  ///< simple polygon, convex or concave: `points`, counter-clockwise
+  Wall = 2,     ///< the points within `radius` of the segment points[0]-points[1] (rounded ends)
 };
+
+struct Vec2 {
+  double x = 0.0;
+  double y = 0.0;
+  friend bool operator==(const Vec2&, const Vec2&) = default;
+};
+
+/// One obstacle, a rigid body that translates and never turns. (x, y) is its
+/// reference point, the centre of its bounding box as written; every moving
+/// obstacle's position in WorldState is that point.
+struct ObstacleInfo {
+  double x = 0.0;       ///< initial reference point [m]
+  double y = 0.0;
+  double radius = 0.0;  ///< Circle: radius; Wall: half the thickness; Polygon: 0 [m]
+  double vx = 0.0;      ///< constant velocity [m/s] (0 for static or for a path)
+  double vy = 0.0;
+  bool bounce = false;  ///< the whole body's velocity flips at the arena walls
+  ShapeKind shape = ShapeKind::Circle;
+  std::vector<Vec2> points{};   ///< Polygon vertices / Wall ends, relative to (x, y) [m]
+  std::vector<Vec2> waypoints{};  ///< path of the reference point, followed after (x, y) [m]
+  double path_speed = 0.0;      ///< speed along the path [m/s]
+  bool loop = false;            ///< after the last waypoint, back to (x, y) and round again
+};
+
+constexpr std::string_view to_string(ShapeKind k) {
+  switch (k) {
+    case ShapeKind::Circle: return "circle";
+    case ShapeKind::Polygon: return "polygon";
+    case ShapeKind::Wall: return "wall";
+  }
+  return "?";
+}
+
+/// True if the obstacle ever moves.
+inline bool moves(const ObstacleInfo& o) { return o.vx != 0.0 || o.vy != 0.0 || !o.waypoints.empty(); }
 
 struct ThreatInfo {
   double x = 0.0;
