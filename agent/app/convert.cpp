@@ -17,7 +17,7 @@ SensorView from_wire(const wire::SensorView& w) {
     v.robots.push_back(SensedRobot{r.id(), r.x(), r.y(), dds::from_wire(r.mode()).value_or(Mode::Align), r.hierarchy()});
   }
   v.obstacles.reserve(w.obstacles().size());
-  for (const auto& o : w.obstacles()) v.obstacles.push_back(SensedObstacle{o.x(), o.y(), o.radius()});
+  for (const auto& o : w.obstacles()) v.obstacles.push_back(SensedObstacle{o.x0(), o.y0(), o.x1(), o.y1(), o.piece()});
   v.threats.reserve(w.threats().size());
   for (const auto& t : w.threats()) v.threats.push_back(SensedThreat{t.x(), t.y()});
   return v;

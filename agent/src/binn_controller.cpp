@@ -141,7 +141,7 @@ Command BinnController::step(const SensorView& view) {
 }
 
 void BinnController::stamp_obstacles(NeuralMap& map, const SensorView& view) const {
-  for (const auto& o : view.obstacles) map.set_disk_input(o.x, o.y, o.radius, -params_.binn.E);
+  for (const auto& o : view.obstacles) map.set_segment_input(o.x0, o.y0, o.x1, o.y1, -params_.binn.E);
 }
 
 void BinnController::stamp_robot_obstacles(NeuralMap& map, const SensorView& view,

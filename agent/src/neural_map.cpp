@@ -72,6 +72,55 @@ void NeuralMap::set_disk_input(double x, double y, double r, double value) {
   if (!any) set_point_input(x, y, value);
 }
 
+namespace {
+
+// Does the segment p + t d, t in [0, 1], meet the half-open square
+// [x0, x1) x [y0, y1), the lattice's own cell square? Liang-Barsky clips it to
+// the closed square; the part inside misses the half-open one only if it lies
+// wholly on the square's upper x or upper y side.
+bool segment_meets_cell(double px, double py, double dx, double dy, double x0, double y0, double x1, double y1) {
+  double lo = 0.0, hi = 1.0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {px - x0, x1 - px, py - y0, y1 - py};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return false;  // parallel to this side and outside it
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0.0) {
+      lo = std::max(lo, t);
+    } else {
+      hi = std::min(hi, t);
+    }
+    if (lo > hi) return false;
+  }
+  const double ax = px + lo * dx, bx = px + hi * dx, ay = py + lo * dy, by = py + hi * dy;
+  return !(ax == x1 && bx == x1) && !(ay == y1 && by == y1);
+}
+
+}  // namespace
+
+void NeuralMap::set_segment_input(double x0, double y0, double x1, double y1, double value) {
+  const double l = cell_size();
+  // lattice cells of the segment's bounding box, limited to this map
+  if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(x1) || !std::isfinite(y1)) return;
+  const double fx0 = std::max(std::floor(std::min(x0, x1) / l), static_cast<double>(first_.ix));
+  const double fx1 = std::min(std::floor(std::max(x0, x1) / l), static_cast<double>(first_.ix + grid_.width() - 1));
+  const double fy0 = std::max(std::floor(std::min(y0, y1) / l), static_cast<double>(first_.iy));
+  const double fy1 = std::min(std::floor(std::max(y0, y1) / l), static_cast<double>(first_.iy + grid_.height() - 1));
+  if (fx0 > fx1 || fy0 > fy1) return;  // off this map
+  const int gx0 = static_cast<int>(fx0), gx1 = static_cast<int>(fx1);
+  const int gy0 = static_cast<int>(fy0), gy1 = static_cast<int>(fy1);
+  for (int gx = gx0; gx <= gx1; ++gx) {
+    for (int gy = gy0; gy <= gy1; ++gy) {
+      if (segment_meets_cell(x0, y0, x1 - x0, y1 - y0, gx * l, gy * l, (gx + 1) * l, (gy + 1) * l)) {
+        grid_.set_input(gx - first_.ix, gy - first_.iy, value);
+      }
+    }
+  }
+}
+
 void NeuralMap::set_outside_input(const Arena& arena, double value) {
   const double l = cell_size();
   for (int ix = 0; ix < grid_.width(); ++ix) {

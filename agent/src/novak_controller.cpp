@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,13 @@ Eigen::Vector2d repulsion(const Eigen::Vector2d& self, const Eigen::Vector2d& ce
   const double n = away.norm();
   if (n < 1e-12) return Eigen::Vector2d::Zero();  // on top of it: no direction to flee
   return weight * away / n;
+}
+
+Eigen::Vector2d nearest_on_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d d = b - a;
+  const double l2 = d.squaredNorm();
+  const double t = l2 > 0.0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return a + t * d;
 }
 
 }  // namespace
@@ -103,10 +111,17 @@ Command NovakController::step(const SensorView& view) {
     const Eigen::Vector2d q(t.x, t.y);
     escape += repulsion(self, q, (self - q).norm(), p_.repulsion_range);
   }
-  for (const auto& o : view.obstacles) {
-    if (!finite(o.x, o.y) || !std::isfinite(o.radius)) continue;
-    const Eigen::Vector2d q(o.x, o.y);
-    escape += repulsion(self, q, (self - q).norm() - std::max(o.radius, 0.0), p_.repulsion_range);
+  // one influence per sensed piece of obstacle boundary, from its nearest point
+  for (std::size_t i = 0; i < view.obstacles.size();) {
+    const std::uint32_t piece = view.obstacles[i].piece;
+    std::optional<Eigen::Vector2d> nearest;
+    for (; i < view.obstacles.size() && view.obstacles[i].piece == piece; ++i) {
+      const auto& o = view.obstacles[i];
+      if (!finite(o.x0, o.y0) || !finite(o.x1, o.y1)) continue;
+      const Eigen::Vector2d q = nearest_on_segment({o.x0, o.y0}, {o.x1, o.y1}, self);
+      if (!nearest || (q - self).squaredNorm() < (*nearest - self).squaredNorm()) nearest = q;
+    }
+    if (nearest) escape += repulsion(self, *nearest, (self - *nearest).norm(), p_.repulsion_range);
   }
   accel += p_.repulsion_gain * escape;
 

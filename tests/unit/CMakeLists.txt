@@ -38,6 +38,7 @@ shoal_unit_test(shoal_world_tests
     world/world_kinematics_test.cpp
     world/sensing_property_test.cpp
     world/shape_test.cpp
+    world/world_obstacles_test.cpp
   LIBS shoal::world)
 
 shoal_unit_test(shoal_observer_tests

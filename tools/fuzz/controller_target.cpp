@@ -57,7 +57,8 @@ SensorView next_view(ByteReader& in, const SensorView& previous, double range, b
   }
   const int obstacles = static_cast<int>(in.integer(0, kMaxObstacles));
   for (int i = 0; i < obstacles; ++i) {
-    v.obstacles.push_back(SensedObstacle{near(v.self.x), near(v.self.y), in.number(0.0, 50.0)});
+    v.obstacles.push_back(SensedObstacle{near(v.self.x), near(v.self.y), near(v.self.x), near(v.self.y),
+                                         static_cast<std::uint32_t>(in.integer(0, kMaxObstacles))});
   }
   const int threats = static_cast<int>(in.integer(0, kMaxThreats));
   for (int i = 0; i < threats; ++i) {

@@ -12,6 +12,7 @@
 
 #include "shoal/agent/params_io.hpp"
 #include "shoal/world/scenario_loader.hpp"
+#include "shoal/world/shape.hpp"
 #include "shoal/world/world.hpp"
 
 namespace shoal::fuzz {
@@ -56,13 +57,16 @@ void check_scenario(const world::Scenario& s) {
       violated("scenario", "robot " + std::to_string(r.id) + " outside the arena");
     }
     for (const auto& o : s.obstacles) {
-      if (std::hypot(r.x - o.x, r.y - o.y) < o.radius + s.robot_radius) {
+      if (world::disk_touches(world::shape_of(o), {r.x, r.y}, s.robot_radius)) {
         violated("scenario", "robot " + std::to_string(r.id) + " inside an obstacle");
       }
     }
   }
   for (const auto& o : s.obstacles) {
-    if (!std::isfinite(o.x) || !std::isfinite(o.y) || !finite_positive(o.radius) || !std::isfinite(o.vx) ||
+    bool points_finite = true;
+    for (const auto& p : o.points) points_finite = points_finite && std::isfinite(p.x) && std::isfinite(p.y);
+    const bool size_ok = o.shape == ShapeKind::Polygon ? o.points.size() >= 3 : finite_positive(o.radius);
+    if (!std::isfinite(o.x) || !std::isfinite(o.y) || !size_ok || !points_finite || !std::isfinite(o.vx) ||
         !std::isfinite(o.vy)) {
       violated("scenario", "obstacle not finite or not positive");
     }

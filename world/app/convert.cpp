@@ -30,9 +30,11 @@ void to_wire(const SensorView& v, wire::SensorView& out) {
   auto& obstacles = out.obstacles();
   obstacles.resize(v.obstacles.size());
   for (std::size_t i = 0; i < v.obstacles.size(); ++i) {
-    obstacles[i].x(v.obstacles[i].x);
-    obstacles[i].y(v.obstacles[i].y);
-    obstacles[i].radius(v.obstacles[i].radius);
+    obstacles[i].x0(v.obstacles[i].x0);
+    obstacles[i].y0(v.obstacles[i].y0);
+    obstacles[i].x1(v.obstacles[i].x1);
+    obstacles[i].y1(v.obstacles[i].y1);
+    obstacles[i].piece(v.obstacles[i].piece);
   }
   auto& threats = out.threats();
   threats.resize(v.threats.size());
@@ -129,6 +131,25 @@ wire::RunInfo to_wire(const RunInfo& info) {
     x.vx(o.vx);
     x.vy(o.vy);
     x.bounce(o.bounce);
+    switch (o.shape) {
+      case ShapeKind::Circle: x.shape(wire::SHAPE_CIRCLE); break;
+      case ShapeKind::Polygon: x.shape(wire::SHAPE_POLYGON); break;
+      case ShapeKind::Wall: x.shape(wire::SHAPE_WALL); break;
+    }
+    for (const Vec2& p : o.points) {
+      wire::Vec2 q;
+      q.x(p.x);
+      q.y(p.y);
+      x.points().push_back(q);
+    }
+    for (const Vec2& p : o.waypoints) {
+      wire::Vec2 q;
+      q.x(p.x);
+      q.y(p.y);
+      x.waypoints().push_back(q);
+    }
+    x.path_speed(o.path_speed);
+    x.path_loop(o.loop);
     w.obstacles().push_back(x);
   }
   for (const auto& t : info.threats) {

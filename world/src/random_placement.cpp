@@ -1,5 +1,7 @@
 #include "shoal/world/random_placement.hpp"
 
+#include "shoal/world/shape.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -39,10 +41,12 @@ bool sensing_graph_connected(const std::vector<std::array<double, 2>>& points, d
 std::vector<RobotSpawn> place_robots(const PlacementRequest& req, const Scenario& s) {
   SplitMix64 rng(req.seed);
   const double rr = s.robot_radius;
+  std::vector<Shape> shapes;
+  for (const auto& o : s.obstacles) shapes.push_back(shape_of(o));
   auto valid = [&](double x, double y, const std::vector<std::array<double, 2>>& placed) {
     if (x < rr || y < rr || x > s.arena.width - rr || y > s.arena.height - rr) return false;
-    for (const auto& o : s.obstacles)
-      if (std::hypot(x - o.x, y - o.y) < o.radius + rr + 0.1) return false;
+    for (const auto& shape : shapes)
+      if (signed_distance(shape, {x, y}) < rr + 0.1) return false;
     for (const auto& p : placed)
       if (std::hypot(x - p[0], y - p[1]) < req.min_spacing) return false;
     return true;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -13,12 +14,14 @@
 
 #include "shoal/cli/input_text.hpp"
 #include "shoal/world/random_placement.hpp"
+#include "shoal/world/shape.hpp"
 
 namespace shoal::world {
 namespace {
 
 constexpr std::size_t kMaxRobots = 10000;
-constexpr std::size_t kMaxObstacleCircles = 200000;
+constexpr std::size_t kMaxObstacles = 100000;
+constexpr std::size_t kMaxPolygonVertices = 1000;
 constexpr double kMaxSteps = 1e7;
 
 // yaml-cpp marks are 0-based and -1 for a node with no text (an empty file).
@@ -115,6 +118,7 @@ class Reader {
   }
   const YAML::Node& node() const { return node_; }
   const std::string& path() const { return path_; }
+  std::string_view source() const { return source_; }
 
  private:
   YAML::Node node_;
@@ -123,121 +127,147 @@ class Reader {
   std::set<std::string> seen_;
 };
 
-struct Circle {
-  double x, y, r;
-};
+// The exact shape, with its reference point at the centre of its bounding box.
+ObstacleInfo centred(ShapeKind kind, double radius, const std::vector<Vec2>& world_points) {
+  ObstacleInfo o;
+  o.shape = kind;
+  o.radius = radius;
+  Shape placed{kind, radius, world_points};
+  const Bounds b = bounds(placed);
+  o.x = 0.5 * (b.min.x + b.max.x);
+  o.y = 0.5 * (b.min.y + b.max.y);
+  for (const Vec2& p : world_points) o.points.push_back({p.x - o.x, p.y - o.y});
+  return o;
+}
 
-// A box or wall as written. Its circles leave small gaps (a box of 1 m cells
-// has room for a 0.2 m robot between four of them), so robot placement is
-// checked against the shape itself.
-struct Solid {
-  std::size_t index;  // in the obstacles list
-  bool is_box;
-  std::array<double, 2> a, b;  // box: min, max; wall: from, to
-  double half_thickness;       // walls only
+std::vector<Vec2> read_vertices(const Reader& r, const YAML::Node& list, const std::string& f) {
+  if (!list.IsSequence() || list.size() < 3) r.fail(list, f, "must be a list of at least 3 points [x, y]");
+  if (list.size() > kMaxPolygonVertices) r.fail(list, f, fmt::format("more than {} vertices", kMaxPolygonVertices));
+  std::vector<Vec2> v;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const auto p = r.as_point(list[k], fmt::format("{}[{}]", f, k));
+    v.push_back({p[0], p[1]});
+  }
+  return v;
+}
 
-  /// Distance from (x, y) to the shape (0 inside).
-  double distance(double x, double y) const {
-    if (is_box) {
-      const double dx = std::max({a[0] - x, 0.0, x - b[0]});
-      const double dy = std::max({a[1] - y, 0.0, y - b[1]});
-      return std::hypot(dx, dy);
+ObstacleInfo read_box(Reader& b) {
+  if (b.has("min") || b.has("max")) {
+    const auto lo = b.point("min"), hi = b.point("max");
+    if (!(hi[0] > lo[0] && hi[1] > lo[1])) b.fail_here(b.field("max"), "must be greater than min in x and y");
+    b.finish();
+    return centred(ShapeKind::Polygon, 0.0, {{lo[0], lo[1]}, {hi[0], lo[1]}, {hi[0], hi[1]}, {lo[0], hi[1]}});
+  }
+  // a rotated box: centre, size, and the angle of its first side from +x [degrees]
+  const auto c = b.point("center"), size = b.point("size");
+  const double angle = b.number("angle", 0.0) * std::numbers::pi / 180.0;
+  if (!(size[0] > 0.0 && size[1] > 0.0)) b.fail(b.node()["size"], b.field("size"), "must be > 0 in x and y");
+  b.finish();
+  const double ca = std::cos(angle), sa = std::sin(angle), hx = 0.5 * size[0], hy = 0.5 * size[1];
+  std::vector<Vec2> v;
+  for (const auto& [u, w] : {std::pair{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}}) {
+    v.push_back({c[0] + u * ca - w * sa, c[1] + u * sa + w * ca});
+  }
+  return centred(ShapeKind::Polygon, 0.0, v);
+}
+
+ObstacleInfo read_polygon(Reader& p) {
+  std::vector<Vec2> v = read_vertices(p, p.get("vertices"), p.field("vertices"));
+  p.finish();
+  if (!polygon_is_simple(v)) p.fail(p.node()["vertices"], p.field("vertices"), "edges cross or touch (not a simple polygon)");
+  if (polygon_signed_area(v) < 0.0) std::reverse(v.begin(), v.end());  // stored counter-clockwise
+  return centred(ShapeKind::Polygon, 0.0, v);
+}
+
+ObstacleInfo read_wall(Reader& w) {
+  const auto a = w.point("from"), b = w.point("to");
+  const double t = w.positive("thickness", 1.0);
+  if (std::hypot(b[0] - a[0], b[1] - a[1]) <= 0.0) w.fail_here(w.field("to"), "must differ from 'from'");
+  w.finish();
+  return centred(ShapeKind::Wall, 0.5 * t, {{a[0], a[1]}, {b[0], b[1]}});
+}
+
+// How the loader names an obstacle in messages about robots placed inside it.
+std::string describe(const ObstacleInfo& o, const std::string& kind) {
+  if (o.shape == ShapeKind::Circle) return fmt::format("the circle at ({}, {}), radius {}", o.x, o.y, o.radius);
+  if (o.shape == ShapeKind::Wall) {
+    return fmt::format("the wall from ({}, {}) to ({}, {})", o.x + o.points[0].x, o.y + o.points[0].y,
+                       o.x + o.points[1].x, o.y + o.points[1].y);
+  }
+  const Bounds b = bounds(shape_of(o));
+  return fmt::format("the {} spanning ({}, {}) to ({}, {})", kind, b.min.x, b.min.y, b.max.x, b.max.y);
+}
+
+void read_path(Reader& o, ObstacleInfo& ob, const Scenario& s) {
+  Reader p(o.get("path"), o.field("path"), o.source());
+  const YAML::Node list = p.get("waypoints");
+  const std::string f = p.field("waypoints");
+  if (!list.IsSequence() || list.size() == 0) p.fail(list, f, "must be a non-empty list of points [x, y]");
+  if (list.size() > kMaxPolygonVertices) p.fail(list, f, fmt::format("more than {} waypoints", kMaxPolygonVertices));
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const auto w = p.as_point(list[k], fmt::format("{}[{}]", f, k));
+    if (w[0] < 0.0 || w[1] < 0.0 || w[0] > s.arena.width || w[1] > s.arena.height) {
+      p.fail(list[k], fmt::format("{}[{}]", f, k), fmt::format("({}, {}) is outside the arena", w[0], w[1]));
     }
-    const double ux = b[0] - a[0], uy = b[1] - a[1];
-    const double t = std::clamp(((x - a[0]) * ux + (y - a[1]) * uy) / (ux * ux + uy * uy), 0.0, 1.0);
-    return std::max(0.0, std::hypot(x - (a[0] + t * ux), y - (a[1] + t * uy)) - half_thickness);
+    ob.waypoints.push_back({w[0], w[1]});
   }
-};
-
-// Circle counts are bounded before anything is allocated: a tiny cell or a
-// huge box must fail with a message, not exhaust memory.
-double box_circle_count(double x0, double y0, double x1, double y1, double cell) {
-  return std::max(1.0, std::round((x1 - x0) / cell)) * std::max(1.0, std::round((y1 - y0) / cell));
-}
-double wall_circle_count(std::array<double, 2> a, std::array<double, 2> b, double thickness) {
-  return std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / (0.5 * thickness)) + 1.0;
+  ob.path_speed = p.positive("speed");
+  ob.loop = p.boolean("loop", false);
+  p.finish();
 }
 
-std::vector<Circle> box_circles(double x0, double y0, double x1, double y1, double cell) {
-  const int nx = std::max(1, static_cast<int>(std::lround((x1 - x0) / cell)));
-  const int ny = std::max(1, static_cast<int>(std::lround((y1 - y0) / cell)));
-  const double sx = (x1 - x0) / nx, sy = (y1 - y0) / ny;
-  const double r = 0.5 * std::min(sx, sy);
-  std::vector<Circle> out;
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j) out.push_back({x0 + (i + 0.5) * sx, y0 + (j + 0.5) * sy, r});
-  return out;
-}
-
-std::vector<Circle> wall_circles(std::array<double, 2> a, std::array<double, 2> b, double thickness) {
-  const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
-  const double spacing = 0.5 * thickness;  // overlapping, so the wall has no gaps
-  const int n = static_cast<int>(std::ceil(len / spacing)) + 1;
-  std::vector<Circle> out;
-  for (int i = 0; i < n; ++i) {
-    const double t = n == 1 ? 0.0 : static_cast<double>(i) / (n - 1);
-    out.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), 0.5 * thickness});
-  }
-  return out;
-}
-
-void read_obstacles(Reader& root, Scenario& s, double cell, std::string_view source, std::vector<Solid>& solids) {
+void read_obstacles(Reader& root, Scenario& s, std::string_view source, std::vector<std::string>& written) {
   if (!root.has("obstacles")) return;
   const YAML::Node list = root.get("obstacles");
   if (list.IsNull()) return;
   if (!list.IsSequence()) root.fail(list, "obstacles", "must be a list");
+  if (list.size() > kMaxObstacles) root.fail(list, "obstacles", fmt::format("more than {} obstacles", kMaxObstacles));
   for (std::size_t i = 0; i < list.size(); ++i) {
     Reader o(list[i], fmt::format("obstacles[{}]", i), source);
-    std::array<double, 2> v{0.0, 0.0};
-    if (o.has("velocity")) v = o.point("velocity");
-    const bool bounce = o.boolean("bounce", false);
-    std::vector<Circle> circles;
     int shapes = 0;
-    auto bound = [&](double count, std::string_view what) {
-      if (static_cast<double>(s.obstacles.size()) + count > static_cast<double>(kMaxObstacleCircles)) {
-        o.fail_here(o.path(), fmt::format("{} makes {:.3g} circles: more than {} obstacle circles in all", what,
-                                          count, kMaxObstacleCircles));
+    ObstacleInfo ob;
+    std::string text;
+    for (const char* kind : {"circle", "box", "polygon", "wall"}) {
+      if (!o.has(kind)) continue;
+      if (++shapes > 1) break;
+      Reader r(o.get(kind), o.field(kind), source);
+      if (std::string_view(kind) == "circle") {
+        const auto ctr = r.point("center");
+        ob.x = ctr[0];
+        ob.y = ctr[1];
+        ob.radius = r.positive("radius");
+        r.finish();
+      } else if (std::string_view(kind) == "box") {
+        ob = read_box(r);
+        text = "box";
+      } else if (std::string_view(kind) == "polygon") {
+        ob = read_polygon(r);
+        text = "polygon";
+      } else {
+        ob = read_wall(r);
+        text = "wall";
       }
-    };
-    if (o.has("circle")) {
-      ++shapes;
-      Reader c(o.get("circle"), o.field("circle"), source);
-      const auto ctr = c.point("center");
-      circles.push_back({ctr[0], ctr[1], c.positive("radius")});
-      c.finish();
     }
-    if (o.has("box")) {
-      ++shapes;
-      Reader b(o.get("box"), o.field("box"), source);
-      const auto lo = b.point("min"), hi = b.point("max");
-      if (!(hi[0] > lo[0] && hi[1] > lo[1])) b.fail_here(b.field("max"), "must be greater than min in x and y");
-      b.finish();
-      bound(box_circle_count(lo[0], lo[1], hi[0], hi[1], cell), fmt::format("the box in cells of {} m", cell));
-      circles = box_circles(lo[0], lo[1], hi[0], hi[1], cell);
-      solids.push_back({i, true, lo, hi, 0.0});
+    if (shapes != 1) o.fail_here(o.path(), "needs exactly one of circle, box, polygon, wall");
+    if (o.has("velocity")) {
+      const auto v = o.point("velocity");
+      ob.vx = v[0];
+      ob.vy = v[1];
     }
-    if (o.has("wall")) {
-      ++shapes;
-      Reader w(o.get("wall"), o.field("wall"), source);
-      const auto a = w.point("from"), b = w.point("to");
-      const double t = w.positive("thickness", 1.0);
-      if (std::hypot(b[0] - a[0], b[1] - a[1]) <= 0.0) w.fail_here(w.field("to"), "must differ from 'from'");
-      w.finish();
-      bound(wall_circle_count(a, b, t), fmt::format("the wall {} m thick", t));
-      circles = wall_circles(a, b, t);
-      solids.push_back({i, false, a, b, 0.5 * t});
+    ob.bounce = o.boolean("bounce", false);
+    if (o.has("path")) {
+      if (o.has("velocity")) o.fail(o.node()["path"], o.field("path"), "cannot be combined with velocity");
+      if (ob.bounce) o.fail(o.node()["path"], o.field("path"), "cannot be combined with bounce");
+      read_path(o, ob, s);
     }
-    if (shapes != 1) o.fail_here(o.path(), "needs exactly one of circle, box, wall");
     o.finish();
-    for (const auto& c : circles) {
-      if (c.x + c.r < 0.0 || c.y + c.r < 0.0 || c.x - c.r > s.arena.width || c.y - c.r > s.arena.height) {
-        o.fail_here(o.path(), fmt::format("lies outside the arena (a part at ({}, {}))", c.x, c.y));
-      }
-      s.obstacles.push_back(ObstacleInfo{c.x, c.y, c.r, v[0], v[1], bounce});
+    const Bounds b = bounds(shape_of(ob));
+    if (b.max.x < 0.0 || b.max.y < 0.0 || b.min.x > s.arena.width || b.min.y > s.arena.height) {
+      o.fail_here(o.path(), fmt::format("lies outside the arena (its bounding box is ({}, {}) to ({}, {}))", b.min.x,
+                                        b.min.y, b.max.x, b.max.y));
     }
-    if (s.obstacles.size() > kMaxObstacleCircles) {
-      o.fail_here(o.path(), fmt::format("more than {} obstacle circles in all", kMaxObstacleCircles));
-    }
+    written.push_back(describe(ob, text));
+    s.obstacles.push_back(std::move(ob));
   }
 }
 
@@ -258,26 +288,19 @@ void read_threats(Reader& root, Scenario& s, std::string_view source) {
 }
 
 void check_robot_place(const Reader& r, const YAML::Node& at, const std::string& f, const Scenario& s,
-                       const std::vector<Solid>& solids, double x, double y) {
+                       const std::vector<std::string>& written, double x, double y) {
   const double rr = s.robot_radius;
   if (x < rr || y < rr || x > s.arena.width - rr || y > s.arena.height - rr) {
     r.fail(at, f, fmt::format("({}, {}) is outside the arena (robot radius {})", x, y, rr));
   }
   for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
-    const auto& o = s.obstacles[k];
-    if (std::hypot(x - o.x, y - o.y) < o.radius + rr) {
-      r.fail(at, f, fmt::format("({}, {}) is inside obstacle circle {} at ({}, {})", x, y, k, o.x, o.y));
-    }
-  }
-  for (const auto& solid : solids) {
-    if (solid.distance(x, y) < rr) {
-      r.fail(at, f, fmt::format("({}, {}) is inside obstacle {} (the {} from ({}, {}) to ({}, {}))", x, y, solid.index,
-                                solid.is_box ? "box" : "wall", solid.a[0], solid.a[1], solid.b[0], solid.b[1]));
+    if (disk_touches(shape_of(s.obstacles[k]), {x, y}, rr)) {
+      r.fail(at, f, fmt::format("({}, {}) is inside obstacle {} ({})", x, y, k, written[k]));
     }
   }
 }
 
-void read_robots(Reader& root, Scenario& s, std::string_view source, const std::vector<Solid>& solids) {
+void read_robots(Reader& root, Scenario& s, std::string_view source, const std::vector<std::string>& written) {
   const YAML::Node node = root.get("robots");
   if (node.IsSequence()) {
     if (node.size() == 0) root.fail(node, "robots", "must not be empty");
@@ -293,7 +316,7 @@ void read_robots(Reader& root, Scenario& s, std::string_view source, const std::
       if (!ids.insert(id).second) r.fail(r.node()["id"], r.field("id"), fmt::format("duplicate id {}", id));
       const auto p = r.point("position");
       const double heading = r.number("heading", 0.0);
-      check_robot_place(r, r.node()["position"], r.field("position"), s, solids, p[0], p[1]);
+      check_robot_place(r, r.node()["position"], r.field("position"), s, written, p[0], p[1]);
       r.finish();
       s.robots.push_back({id, p[0], p[1], heading});
     }
@@ -370,15 +393,15 @@ Scenario parse_scenario(std::string_view yaml_text, std::string_view source_name
   s.sensing_range = root.positive("sensing_range", 8.0);
   s.robot_radius = root.positive("robot_radius", 0.2);
   s.max_speed = root.positive("max_speed", 1.4);
-  const double cell = root.positive("cell", 1.0);
+  root.positive("cell", 1.0);  // the old circle cell size: still accepted, no longer used (shapes are exact)
   if (2.0 * s.robot_radius >= std::min(s.arena.width, s.arena.height)) {
     root.fail(root_node["robot_radius"] ? root_node["robot_radius"] : root_node, "robot_radius",
               "robot does not fit in the arena");
   }
-  std::vector<Solid> solids;
-  read_obstacles(root, s, cell, source_name, solids);
+  std::vector<std::string> written;
+  read_obstacles(root, s, source_name, written);
   read_threats(root, s, source_name);
-  read_robots(root, s, source_name, solids);
+  read_robots(root, s, source_name, written);
   root.finish();
   return s;
 }

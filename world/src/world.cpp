@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "shoal/world/shape.hpp"
 #include "shoal/world/spatial_grid.hpp"
 
 namespace shoal::world {
@@ -25,10 +26,80 @@ struct Body {
   bool touching_wall = false;
 };
 
-struct MovingObstacle {
-  double x, y, r, vx, vy;
-  bool bounce;
+// One obstacle as a rigid body: its shape relative to the reference point,
+// where that point is now, and how it moves.
+struct Obstacle {
+  Shape local;     // the shape with its reference point at (0, 0)
+  Bounds local_bounds;
+  double reach = 0.0;  // farthest point of the shape from the reference point
+  double x = 0.0, y = 0.0;
+  double vx = 0.0, vy = 0.0;
+  bool bounce = false;
+  std::vector<Vec2> path;  // points to visit in turn (a loop ends with the start)
+  double path_speed = 0.0;
+  bool loop = false;
+  std::size_t next = 0;    // the path point heading for; path.size() once arrived
+  Shape placed;            // the shape where it is now
+
+  void place() { placed = translated(local, x, y); }
 };
+
+Obstacle make_obstacle(const ObstacleInfo& o) {
+  Obstacle b;
+  b.local = shape_at(o, 0.0, 0.0);
+  b.local_bounds = bounds(b.local);
+  for (const Vec2& p : outline(b.local)) b.reach = std::max(b.reach, std::hypot(p.x, p.y));
+  b.reach += kChordDeviation;  // chords lie inside the curve
+  b.x = o.x;
+  b.y = o.y;
+  b.vx = o.vx;
+  b.vy = o.vy;
+  b.bounce = o.bounce;
+  b.path = o.waypoints;
+  b.path_speed = o.path_speed;
+  b.loop = o.loop;
+  if (o.loop && !b.path.empty()) b.path.push_back({o.x, o.y});
+  double cycle = 0.0;
+  for (std::size_t k = 0; k < b.path.size(); ++k) {
+    const Vec2 from = k == 0 ? Vec2{o.x, o.y} : b.path[k - 1];
+    cycle += std::hypot(b.path[k].x - from.x, b.path[k].y - from.y);
+  }
+  if (!(cycle > 0.0)) b.path.clear();  // a path that goes nowhere: it stands
+  b.place();
+  return b;
+}
+
+// Constant velocity; with bounce, the whole body's velocity flips on an axis
+// when any part of it is beyond that axis's arena wall and still heading out.
+void move_at_velocity(Obstacle& o, double dt, const Arena& arena) {
+  o.x += o.vx * dt;
+  o.y += o.vy * dt;
+  if (!o.bounce) return;
+  const double x0 = o.x + o.local_bounds.min.x, x1 = o.x + o.local_bounds.max.x;
+  const double y0 = o.y + o.local_bounds.min.y, y1 = o.y + o.local_bounds.max.y;
+  if ((x0 < 0.0 && o.vx < 0.0) || (x1 > arena.width && o.vx > 0.0)) o.vx = -o.vx;
+  if ((y0 < 0.0 && o.vy < 0.0) || (y1 > arena.height && o.vy > 0.0)) o.vy = -o.vy;
+}
+
+// Along the path at path_speed, passing as many points as the step reaches.
+void move_along_path(Obstacle& o, double dt) {
+  double left = o.path_speed * dt;
+  while (left > 0.0 && o.next < o.path.size()) {
+    const Vec2 to = o.path[o.next];
+    const double d = std::hypot(to.x - o.x, to.y - o.y);
+    if (d <= left) {
+      o.x = to.x;
+      o.y = to.y;
+      left -= d;
+      ++o.next;
+      if (o.next == o.path.size() && o.loop) o.next = 0;
+    } else {
+      o.x += (to.x - o.x) * (left / d);
+      o.y += (to.y - o.y) * (left / d);
+      left = 0.0;
+    }
+  }
+}
 
 }  // namespace
 
@@ -36,9 +107,9 @@ struct World::Impl {
   Scenario sc;
   SensingIndex index;
   std::vector<Body> bodies;
-  std::vector<MovingObstacle> obstacles;
+  std::vector<Obstacle> obstacles;
   std::vector<std::size_t> moving;  // indices of obstacles that move
-  double max_obstacle_radius = 0.0;
+  double max_obstacle_reach = 0.0;
   std::int64_t step = 0;
   std::vector<bool> threat_announced;
   double last_threat_time = 0.0;
@@ -60,9 +131,9 @@ struct World::Impl {
     for (const auto& r : sc.robots) bodies.push_back(Body{r.id, r.x, r.y, r.heading});
     for (std::size_t k = 0; k < sc.obstacles.size(); ++k) {
       const auto& o = sc.obstacles[k];
-      obstacles.push_back({o.x, o.y, o.radius, o.vx, o.vy, o.bounce});
-      max_obstacle_radius = std::max(max_obstacle_radius, o.radius);
-      if (o.vx != 0.0 || o.vy != 0.0) {
+      obstacles.push_back(make_obstacle(o));
+      max_obstacle_reach = std::max(max_obstacle_reach, obstacles.back().reach);
+      if (moves(o)) {
         moving.push_back(k);
       } else {
         static_grid.insert(static_cast<std::uint32_t>(k), o.x, o.y);
@@ -97,19 +168,143 @@ struct World::Impl {
     }
   }
 
-  // Obstacle indices whose disk comes within `range` of (x, y), ascending.
+  // Obstacle indices whose bounding disk about the reference point comes
+  // within `range` of (x, y), ascending: the candidates for exact tests.
   void obstacles_near(double x, double y, double range, std::vector<std::uint32_t>& out) const {
     out.clear();
     auto keep = [&](std::uint32_t k, double ox, double oy) {
-      if (within(ox - x, oy - y, range + obstacles[k].r)) out.push_back(k);
+      if (within(ox - x, oy - y, range + obstacles[k].reach)) out.push_back(k);
     };
     if (index == SensingIndex::Grid) {
-      static_grid.for_each_candidate(x, y, range + max_obstacle_radius, keep);
-      moving_grid.for_each_candidate(x, y, range + max_obstacle_radius, keep);
+      static_grid.for_each_candidate(x, y, range + max_obstacle_reach, keep);
+      moving_grid.for_each_candidate(x, y, range + max_obstacle_reach, keep);
     } else {
       for (std::size_t k = 0; k < obstacles.size(); ++k) keep(static_cast<std::uint32_t>(k), obstacles[k].x, obstacles[k].y);
     }
     std::sort(out.begin(), out.end());
+  }
+
+  void announce_threats(WorldState& st) {
+    for (std::size_t k = 0; k < sc.threats.size(); ++k) {
+      if (!threat_announced[k] && threat_active(k)) {
+        threat_announced[k] = true;
+        st.events.push_back({EventKind::ThreatAppeared, 0, static_cast<std::int64_t>(k),
+                             fmt::format("threat {} at ({}, {})", k + 1, sc.threats[k].x, sc.threats[k].y)});
+      }
+    }
+  }
+
+  // Validates and applies each robot's command; returns the speeds to move
+  // at and records every robot's state at the start of the step.
+  std::vector<double> apply_commands(std::span<const std::optional<Command>> commands, WorldState& st) {
+    const double vmax = sc.max_speed;
+    std::vector<double> speeds(bodies.size(), 0.0);
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      Body& b = bodies[i];
+      double speed = 0.0;
+      const std::optional<Command> c = i < commands.size() ? commands[i] : std::nullopt;
+      if (c && !b.lost) {
+        if (c->robot_id != b.id || c->step != step) {
+          st.events.push_back({EventKind::CommandRejected, b.id, c->step,
+                               fmt::format("command for robot {} step {} at step {}", c->robot_id, c->step, step)});
+        } else if (!std::isfinite(c->heading) || !std::isfinite(c->speed) || !std::isfinite(c->alpha_attraction)) {
+          st.events.push_back({EventKind::CommandRejected, b.id, c->step, "non-finite heading, speed or alpha"});
+        } else {
+          speed = c->speed;
+          if (speed < 0.0 || speed > vmax) {
+            st.events.push_back({EventKind::CommandClamped, b.id, c->step,
+                                 fmt::format("speed {} clamped to [0, {}]", speed, vmax)});
+            speed = std::clamp(speed, 0.0, vmax);
+          }
+          b.heading = std::remainder(c->heading, 2.0 * M_PI);
+          b.mode = c->mode;
+          b.hierarchy = c->hierarchy;
+          b.alpha = std::clamp(c->alpha_attraction, 0.0, 1.0);
+        }
+      }
+      speeds[i] = speed;
+      st.robots.push_back(RobotState{b.id, b.x, b.y, b.heading, speed, b.mode, b.hierarchy, b.alpha,
+                                     b.lost ? RobotStatus::Lost : RobotStatus::Active});
+    }
+    return speeds;
+  }
+
+  // eq. (1)-(2); the arena walls stop a robot
+  void move_robots(const std::vector<double>& speeds, WorldState& st) {
+    const double dt = sc.dt, rr = sc.robot_radius;
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      Body& b = bodies[i];
+      const double nx = b.x + speeds[i] * dt * std::cos(b.heading);
+      const double ny = b.y + speeds[i] * dt * std::sin(b.heading);
+      b.x = std::clamp(nx, rr, sc.arena.width - rr);
+      b.y = std::clamp(ny, rr, sc.arena.height - rr);
+      const bool touching = b.x != nx || b.y != ny;
+      if (touching && !b.touching_wall) st.events.push_back({EventKind::WallContact, b.id, 0, "arena boundary"});
+      b.touching_wall = touching;
+    }
+  }
+
+  void move_obstacles() {
+    for (std::size_t k : moving) {
+      Obstacle& o = obstacles[k];
+      if (o.path.empty()) {
+        move_at_velocity(o, sc.dt, sc.arena);
+      } else {
+        move_along_path(o, sc.dt);
+      }
+      o.place();
+    }
+  }
+
+  // Contacts after the move, measured to the exact surfaces; an event marks
+  // the onset of each contact.
+  void detect_contacts(WorldState& st) {
+    const double rr = sc.robot_radius;
+    std::set<std::pair<std::uint32_t, std::uint32_t>> robot_now, obstacle_now;
+    thread_local std::vector<std::uint32_t> near;
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const Body& b = bodies[i];
+      robots_near(b.x, b.y, 2.0 * rr, near);
+      for (std::uint32_t j : near) {
+        if (j <= i) continue;
+        const Body& o = bodies[j];
+        if (std::hypot(b.x - o.x, b.y - o.y) < 2.0 * rr) robot_now.insert({b.id, o.id});
+      }
+      obstacles_near(b.x, b.y, rr, near);
+      for (std::uint32_t k : near) {
+        if (disk_touches(obstacles[k].placed, {b.x, b.y}, rr)) obstacle_now.insert({b.id, k});
+      }
+    }
+    for (const auto& p : robot_now) {
+      if (!robot_contacts.count(p)) {
+        st.events.push_back({EventKind::RobotCollision, p.first, p.second, fmt::format("robots {} and {}", p.first, p.second)});
+      }
+    }
+    for (const auto& p : obstacle_now) {
+      if (!obstacle_contacts.count(p)) {
+        st.events.push_back({EventKind::ObstacleCollision, p.first, p.second, fmt::format("obstacle {}", p.second)});
+      }
+    }
+    robot_contacts = std::move(robot_now);
+    obstacle_contacts = std::move(obstacle_now);
+  }
+
+  // The run ends at t_max, or once every threat has appeared and the swarm
+  // has stayed escaped for end_after_escape.
+  void apply_end_rule(bool escaped, double step_time) {
+    if (escaped) {
+      if (!escaped_since) escaped_since = step_time;
+    } else {
+      escaped_since.reset();
+    }
+    ++step;
+    if (!finish_reason.empty()) return;
+    const bool all_appeared = time() + 1e-9 >= last_threat_time;
+    if (all_appeared && escaped_since && time() - *escaped_since >= sc.end_after_escape - 1e-9) {
+      finish_reason = "escaped";
+    } else if (time() >= sc.t_max - 1e-9) {
+      finish_reason = "t_max";
+    }
   }
 
   // Every robot still in the swarm (not lost) is at least d_s from every
@@ -183,10 +378,12 @@ SensorView World::sense(std::size_t index) const {
     v.robots.push_back(SensedRobot{o.id, o.x, o.y, o.mode, o.hierarchy});
   }
   w.obstacles_near(me.x, me.y, R, near);
-  for (std::uint32_t k : near) {
-    const auto& o = w.obstacles[k];
-    v.obstacles.push_back(SensedObstacle{o.x, o.y, o.r});
-  }
+  thread_local std::vector<BoundarySegment> seen;
+  seen.clear();
+  std::uint32_t piece = 0;
+  for (std::uint32_t k : near) piece = boundary_within(w.obstacles[k].placed, {me.x, me.y}, R, piece, seen);
+  v.obstacles.reserve(seen.size());
+  for (const auto& s : seen) v.obstacles.push_back(SensedObstacle{s.a.x, s.a.y, s.b.x, s.b.y, s.piece});
   for (std::size_t k = 0; k < w.sc.threats.size(); ++k) {
     const auto& t = w.sc.threats[k];
     if (w.threat_active(k) && within(t.x - me.x, t.y - me.y, R)) v.threats.push_back(SensedThreat{t.x, t.y});
@@ -201,112 +398,15 @@ WorldState World::advance(std::span<const std::optional<Command>> commands) {
   st.time_s = w.time();
   st.events = std::move(w.pending);
   w.pending.clear();
-  for (std::size_t k = 0; k < w.sc.threats.size(); ++k) {
-    if (!w.threat_announced[k] && w.threat_active(k)) {
-      w.threat_announced[k] = true;
-      st.events.push_back({EventKind::ThreatAppeared, 0, static_cast<std::int64_t>(k),
-                           fmt::format("threat {} at ({}, {})", k + 1, w.sc.threats[k].x, w.sc.threats[k].y)});
-    }
-  }
+  w.announce_threats(st);
   st.escaped = w.escaped_now();
-
-  const double dt = w.sc.dt, vmax = w.sc.max_speed, rr = w.sc.robot_radius;
-  std::vector<double> speeds(w.bodies.size(), 0.0);
-  for (std::size_t i = 0; i < w.bodies.size(); ++i) {
-    Body& b = w.bodies[i];
-    double speed = 0.0;
-    const std::optional<Command> c = i < commands.size() ? commands[i] : std::nullopt;
-    if (c && !b.lost) {
-      if (c->robot_id != b.id || c->step != w.step) {
-        st.events.push_back({EventKind::CommandRejected, b.id, c->step,
-                             fmt::format("command for robot {} step {} at step {}", c->robot_id, c->step, w.step)});
-      } else if (!std::isfinite(c->heading) || !std::isfinite(c->speed) || !std::isfinite(c->alpha_attraction)) {
-        st.events.push_back({EventKind::CommandRejected, b.id, c->step, "non-finite heading, speed or alpha"});
-      } else {
-        speed = c->speed;
-        if (speed < 0.0 || speed > vmax) {
-          st.events.push_back({EventKind::CommandClamped, b.id, c->step,
-                               fmt::format("speed {} clamped to [0, {}]", speed, vmax)});
-          speed = std::clamp(speed, 0.0, vmax);
-        }
-        b.heading = std::remainder(c->heading, 2.0 * M_PI);
-        b.mode = c->mode;
-        b.hierarchy = c->hierarchy;
-        b.alpha = std::clamp(c->alpha_attraction, 0.0, 1.0);
-      }
-    }
-    speeds[i] = speed;
-    st.robots.push_back(RobotState{b.id, b.x, b.y, b.heading, speed, b.mode, b.hierarchy, b.alpha,
-                                   b.lost ? RobotStatus::Lost : RobotStatus::Active});
-  }
+  const std::vector<double> speeds = w.apply_commands(commands, st);
   for (std::size_t k : w.moving) st.moving_obstacles.push_back({static_cast<std::uint32_t>(k), w.obstacles[k].x, w.obstacles[k].y});
-
-  // eq. (1)-(2), the arena walls stop a robot
-  for (std::size_t i = 0; i < w.bodies.size(); ++i) {
-    Body& b = w.bodies[i];
-    const double nx = b.x + speeds[i] * dt * std::cos(b.heading);
-    const double ny = b.y + speeds[i] * dt * std::sin(b.heading);
-    b.x = std::clamp(nx, rr, w.sc.arena.width - rr);
-    b.y = std::clamp(ny, rr, w.sc.arena.height - rr);
-    const bool touching = b.x != nx || b.y != ny;
-    if (touching && !b.touching_wall) st.events.push_back({EventKind::WallContact, b.id, 0, "arena boundary"});
-    b.touching_wall = touching;
-  }
-  for (std::size_t k : w.moving) {
-    auto& o = w.obstacles[k];
-    o.x += o.vx * dt;
-    o.y += o.vy * dt;
-    if (o.bounce) {
-      if ((o.x - o.r < 0.0 && o.vx < 0.0) || (o.x + o.r > w.sc.arena.width && o.vx > 0.0)) o.vx = -o.vx;
-      if ((o.y - o.r < 0.0 && o.vy < 0.0) || (o.y + o.r > w.sc.arena.height && o.vy > 0.0)) o.vy = -o.vy;
-    }
-  }
+  w.move_robots(speeds, st);
+  w.move_obstacles();
   w.rebuild_dynamic_grids();
-
-  // contacts after the move; an event marks the onset of each contact
-  std::set<std::pair<std::uint32_t, std::uint32_t>> robot_now, obstacle_now;
-  thread_local std::vector<std::uint32_t> near;
-  for (std::size_t i = 0; i < w.bodies.size(); ++i) {
-    const Body& b = w.bodies[i];
-    w.robots_near(b.x, b.y, 2.0 * rr, near);
-    for (std::uint32_t j : near) {
-      if (j <= i) continue;
-      const Body& o = w.bodies[j];
-      if (std::hypot(b.x - o.x, b.y - o.y) < 2.0 * rr) robot_now.insert({b.id, o.id});
-    }
-    w.obstacles_near(b.x, b.y, rr, near);
-    for (std::uint32_t k : near) {
-      const auto& o = w.obstacles[k];
-      if (std::hypot(b.x - o.x, b.y - o.y) < o.r + rr) obstacle_now.insert({b.id, k});
-    }
-  }
-  for (const auto& p : robot_now) {
-    if (!w.robot_contacts.count(p)) {
-      st.events.push_back({EventKind::RobotCollision, p.first, p.second, fmt::format("robots {} and {}", p.first, p.second)});
-    }
-  }
-  for (const auto& p : obstacle_now) {
-    if (!w.obstacle_contacts.count(p)) {
-      st.events.push_back({EventKind::ObstacleCollision, p.first, p.second, fmt::format("obstacle circle {}", p.second)});
-    }
-  }
-  w.robot_contacts = std::move(robot_now);
-  w.obstacle_contacts = std::move(obstacle_now);
-
-  if (st.escaped) {
-    if (!w.escaped_since) w.escaped_since = st.time_s;
-  } else {
-    w.escaped_since.reset();
-  }
-  ++w.step;
-  if (w.finish_reason.empty()) {
-    const bool all_appeared = w.time() + 1e-9 >= w.last_threat_time;
-    if (all_appeared && w.escaped_since && w.time() - *w.escaped_since >= w.sc.end_after_escape - 1e-9) {
-      w.finish_reason = "escaped";
-    } else if (w.time() >= w.sc.t_max - 1e-9) {
-      w.finish_reason = "t_max";
-    }
-  }
+  w.detect_contacts(st);
+  w.apply_end_rule(st.escaped, st.time_s);
   return st;
 }
 

@@ -50,7 +50,7 @@ TEST(WireRoundTrip, GivenASensorViewWhenTheWorldSendsItThenTheAgentReadsEveryBit
   v.arena = {70.0, kBig};
   v.self = {kTiny, -0.0, -kThird};
   v.robots = {{3, 1e-300, 2.5, Mode::Follow, 7}, {11, -kThird, kThird, Mode::Escape, 1}};
-  v.obstacles = {{40.1, 44.2, 1.7}};
+  v.obstacles = {{40.1, 44.2, -kThird, 1e-300, 0}, {41.0, 44.0, 41.5, 44.0, 4000000000u}};
   v.threats = {{15.0, 15.0}, {kThird, 1e300}};
 
   wire::SensorView w;
@@ -72,8 +72,13 @@ TEST(WireRoundTrip, GivenASensorViewWhenTheWorldSendsItThenTheAgentReadsEveryBit
   EXPECT_EQ(r.robots[0].hierarchy, 7);
   EXPECT_EQ(r.robots[1].mode, Mode::Escape);
   EXPECT_EQ(bits(r.robots[1].x), bits(-kThird));
-  ASSERT_EQ(r.obstacles.size(), 1u);
-  EXPECT_EQ(bits(r.obstacles[0].radius), bits(1.7));
+  ASSERT_EQ(r.obstacles.size(), 2u);
+  EXPECT_EQ(bits(r.obstacles[0].x0), bits(40.1));
+  EXPECT_EQ(bits(r.obstacles[0].y0), bits(44.2));
+  EXPECT_EQ(bits(r.obstacles[0].x1), bits(-kThird));
+  EXPECT_EQ(bits(r.obstacles[0].y1), bits(1e-300));
+  EXPECT_EQ(r.obstacles[0].piece, 0u);
+  EXPECT_EQ(r.obstacles[1].piece, 4000000000u);
   ASSERT_EQ(r.threats.size(), 2u);
   EXPECT_EQ(bits(r.threats[1].y), bits(1e300));
 }
@@ -199,6 +204,20 @@ TEST(WireRoundTrip, GivenRunInfoWhenSentThenTheObserverGetsTheScenarioAsRun) {
   info.max_speed = 1.4;
   info.robot_ids = {1, 2, 13};
   info.obstacles = {{48.5, 48.5, 1.5, -0.3, kThird, true}};
+  ObstacleInfo wall;
+  wall.x = 10.0;
+  wall.y = kThird;
+  wall.radius = 0.25;
+  wall.shape = ShapeKind::Wall;
+  wall.points = {{-5.0, 0.0}, {5.0, kThird}};
+  wall.waypoints = {{20.0, 1e-300}, {30.0, 5.0}};
+  wall.path_speed = 0.7;
+  wall.loop = true;
+  info.obstacles.push_back(wall);
+  ObstacleInfo triangle;
+  triangle.shape = ShapeKind::Polygon;
+  triangle.points = {{0.0, 0.0}, {1.0, 0.0}, {0.0, kThird}};
+  info.obstacles.push_back(triangle);
   info.threats = {{15.0, 15.0, 0.0}, {50.0, 20.0, 12.5}};
   info.method = "proposed";
   info.params_sha256 = "1ca9";
@@ -211,9 +230,20 @@ TEST(WireRoundTrip, GivenRunInfoWhenSentThenTheObserverGetsTheScenarioAsRun) {
   EXPECT_EQ(bits(r.dt_s), bits(0.1));
   EXPECT_EQ(bits(r.max_speed), bits(1.4));
   EXPECT_EQ(r.robot_ids, info.robot_ids);
-  ASSERT_EQ(r.obstacles.size(), 1u);
+  ASSERT_EQ(r.obstacles.size(), 3u);
   EXPECT_EQ(bits(r.obstacles[0].vy), bits(kThird));
   EXPECT_TRUE(r.obstacles[0].bounce);
+  EXPECT_EQ(r.obstacles[0].shape, ShapeKind::Circle);
+  EXPECT_EQ(r.obstacles[1].shape, ShapeKind::Wall);
+  EXPECT_EQ(bits(r.obstacles[1].radius), bits(0.25));
+  ASSERT_EQ(r.obstacles[1].points.size(), 2u);
+  EXPECT_EQ(bits(r.obstacles[1].points[1].y), bits(kThird));
+  ASSERT_EQ(r.obstacles[1].waypoints.size(), 2u);
+  EXPECT_EQ(bits(r.obstacles[1].waypoints[0].y), bits(1e-300));
+  EXPECT_EQ(bits(r.obstacles[1].path_speed), bits(0.7));
+  EXPECT_TRUE(r.obstacles[1].loop);
+  EXPECT_EQ(r.obstacles[2].shape, ShapeKind::Polygon);
+  EXPECT_EQ(r.obstacles[2].points, triangle.points);
   ASSERT_EQ(r.threats.size(), 2u);
   EXPECT_EQ(bits(r.threats[1].appear_at_s), bits(12.5));
   EXPECT_EQ(r.method, "proposed");

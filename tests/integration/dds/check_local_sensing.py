@@ -2,8 +2,8 @@
 """Checks --record-views files against the run's ground truth (test 4).
 
 For every view an agent received: its own pose is its true pose at that step;
-every robot it sensed was really there and within R_s; every obstacle surface
-and threat within R_s (threats only once appeared); and no robot within R_s
+every robot it sensed was really there and within R_s; every sensed obstacle
+boundary segment and threat within R_s (threats only once appeared); and no robot within R_s
 was withheld. Prints counts; exits 1 on the first kind of violation found.
 usage: check_local_sensing.py RUN_DIR VIEWS_DIR
 """
@@ -54,10 +54,11 @@ def main(run_dir, views_dir):
                         errors.append(f"agent {me} step {step}: robot {other} at {(x, y)}, truly {truth.get((step, other))}")
                     if d > r_s + EPS:
                         errors.append(f"agent {me} step {step}: robot {other} sensed at {d:.3f} m > R_s")
-                elif kind == "obstacle":
+                elif kind == "obstacle":  # a boundary segment: both ends within R_s
                     counts["obstacle"] += 1
-                    if d - float(r["radius"]) > r_s + EPS:
-                        errors.append(f"agent {me} step {step}: obstacle surface at {d - float(r['radius']):.3f} m > R_s")
+                    d1 = math.hypot(float(r["x1"]) - sx, float(r["y1"]) - sy)
+                    if max(d, d1) > r_s + 1e-6:
+                        errors.append(f"agent {me} step {step}: obstacle segment end at {max(d, d1):.3f} m > R_s")
                 elif kind == "threat":
                     counts["threat"] += 1
                     if d > r_s + EPS:

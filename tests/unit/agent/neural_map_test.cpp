@@ -2,7 +2,11 @@
 // recentre by whole cells, and how inputs are stamped.
 #include "shoal/agent/neural_map.hpp"
 
+#include <cmath>
+#include <random>
+#include <set>
 #include <stdexcept>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -90,6 +94,79 @@ TEST(NeuralMap, GivenACentredMapOverlappingTheWall_WhenOutsideIsStamped_ThenOnly
       const bool outside = m.position(Cell{ix, iy}).x() < 0.0;
       EXPECT_EQ(m.grid().input(ix, iy), outside ? -70.0 : 0.0) << ix << "," << iy;
     }
+}
+
+// Reference: the cells (1 m squares [ix, ix+1) x [iy, iy+1)) holding a point of
+// the segment, found by sampling it far finer than a cell.
+std::set<std::pair<int, int>> sampled_cells(double x0, double y0, double x1, double y1, int width, int height) {
+  std::set<std::pair<int, int>> out;
+  const int n = 200000;
+  for (int k = 0; k <= n; ++k) {
+    const double x = x0 + (x1 - x0) * k / n, y = y0 + (y1 - y0) * k / n;
+    const int ix = static_cast<int>(std::floor(x)), iy = static_cast<int>(std::floor(y));
+    if (ix >= 0 && iy >= 0 && ix < width && iy < height) out.insert({ix, iy});
+  }
+  return out;
+}
+
+std::set<std::pair<int, int>> stamped_cells(const NeuralMap& m) {
+  std::set<std::pair<int, int>> out;
+  for (int ix = 0; ix < m.grid().width(); ++ix)
+    for (int iy = 0; iy < m.grid().height(); ++iy)
+      if (m.grid().input(ix, iy) != 0.0) out.insert({ix, iy});
+  return out;
+}
+
+TEST(NeuralMap, GivenASegment_WhenStamped_ThenExactlyTheCellsWhoseSquareItMeetsGetTheInput) {
+  // a diagonal through the interior: the cells it passes through (a 4-connected chain)
+  NeuralMap m = NeuralMap::covering(Arena{10.0, 10.0}, ShuntingParams{});
+  m.set_segment_input(1.3, 1.2, 4.7, 3.1, -70.0);
+  EXPECT_EQ(stamped_cells(m), sampled_cells(1.3, 1.2, 4.7, 3.1, 10, 10));
+  EXPECT_EQ(m.grid().input(1, 1), -70.0);
+  EXPECT_EQ(m.grid().input(4, 3), -70.0);
+}
+
+TEST(NeuralMap, GivenSegmentsAlongCellLines_WhenStamped_ThenTheCellOnTheUpperSideHoldsThem) {
+  // a box edge at x = 4 from y = 2 to y = 5: column 4 (squares are [4, 5)), rows 2 to 5
+  // (the end y = 5 lies in row 5), as lattice_cell assigns the points
+  NeuralMap m = NeuralMap::covering(Arena{10.0, 10.0}, ShuntingParams{});
+  m.set_segment_input(4.0, 2.0, 4.0, 5.0, -70.0);
+  std::set<std::pair<int, int>> want;
+  for (int iy = 2; iy <= 5; ++iy) want.insert({4, iy});
+  EXPECT_EQ(stamped_cells(m), want);
+  // the closed outline of the box [2, 5] x [1, 3]: a ring with no gap, 4 x 3 cells round
+  NeuralMap ring = NeuralMap::covering(Arena{10.0, 10.0}, ShuntingParams{});
+  ring.set_segment_input(2, 1, 5, 1, -1.0);
+  ring.set_segment_input(5, 1, 5, 3, -1.0);
+  ring.set_segment_input(5, 3, 2, 3, -1.0);
+  ring.set_segment_input(2, 3, 2, 1, -1.0);
+  std::set<std::pair<int, int>> outline;
+  for (int ix = 2; ix <= 5; ++ix)
+    for (int iy = 1; iy <= 3; ++iy)
+      if (ix == 2 || ix == 5 || iy == 1 || iy == 3) outline.insert({ix, iy});
+  EXPECT_EQ(stamped_cells(ring), outline);
+}
+
+TEST(NeuralMap, GivenRandomSegmentsOnACentredMap_WhenStamped_ThenTheyMatchASampledReferenceAndStayOnTheMap) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 40; ++k) {
+    NeuralMap m = NeuralMap::centred(9, 20.5, 20.5, ShuntingParams{});  // lattice cells 16..24
+    const double x0 = 12.0 + 17.0 * u(rng), y0 = 12.0 + 17.0 * u(rng);
+    const double x1 = 12.0 + 17.0 * u(rng), y1 = 12.0 + 17.0 * u(rng);
+    m.set_segment_input(x0, y0, x1, y1, -1.0);
+    std::set<std::pair<int, int>> want;
+    for (const auto& [gx, gy] : sampled_cells(x0, y0, x1, y1, 70, 70)) {
+      if (gx >= 16 && gx <= 24 && gy >= 16 && gy <= 24) want.insert({gx - 16, gy - 16});
+    }
+    ASSERT_EQ(stamped_cells(m), want) << x0 << "," << y0 << " " << x1 << "," << y1;
+  }
+  // nothing happens for a segment off the map or with a non-finite end
+  NeuralMap m = NeuralMap::centred(9, 20.5, 20.5, ShuntingParams{});
+  m.set_segment_input(50.0, 50.0, 60.0, 52.0, -1.0);
+  m.set_segment_input(20.0, 20.0, NAN, 21.0, -1.0);
+  m.set_segment_input(-1e300, 20.0, 1e300, 20.0, 0.0);
+  EXPECT_TRUE(stamped_cells(m).empty());
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "shoal/agent/params_io.hpp"
+#include "sensor_view_builder.hpp"
 
 namespace shoal::agent {
 namespace {
@@ -43,7 +44,7 @@ class ViewBuilder {
     return *this;
   }
   ViewBuilder& obstacle(double x, double y, double r) {
-    v_.obstacles.push_back({x, y, r});
+    test::add_sensed_circle(v_, x, y, r);
     return *this;
   }
   SensorView build() const { return v_; }

@@ -2,11 +2,29 @@
 // Builds a SensorView step by step for controller tests:
 //   SensorViewBuilder().step(3).at(10.5, 10.5).robot(2, 12.5, 10.5, Mode::Escape, 1).build()
 
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 
 #include "shoal/contract/sensor_view.hpp"
 
 namespace shoal::agent::test {
+
+/// A whole circle sensed as one piece: `chords` chords with their ends on the circle.
+inline void add_sensed_circle(SensorView& v, double x, double y, double r, int chords = 32) {
+  const std::uint32_t piece = v.obstacles.empty() ? 0 : v.obstacles.back().piece + 1;
+  const double step = 2.0 * std::numbers::pi / chords;
+  for (int k = 0; k < chords; ++k) {
+    v.obstacles.push_back(SensedObstacle{x + r * std::cos(k * step), y + r * std::sin(k * step),
+                                         x + r * std::cos((k + 1) * step), y + r * std::sin((k + 1) * step), piece});
+  }
+}
+
+/// One sensed segment, a piece of its own.
+inline void add_sensed_segment(SensorView& v, double x0, double y0, double x1, double y1) {
+  const std::uint32_t piece = v.obstacles.empty() ? 0 : v.obstacles.back().piece + 1;
+  v.obstacles.push_back(SensedObstacle{x0, y0, x1, y1, piece});
+}
 
 class SensorViewBuilder {
  public:
@@ -38,7 +56,7 @@ class SensorViewBuilder {
     return *this;
   }
   SensorViewBuilder& obstacle(double x, double y, double radius) {
-    view_.obstacles.push_back(SensedObstacle{x, y, radius});
+    add_sensed_circle(view_, x, y, radius);
     return *this;
   }
   SensorViewBuilder& threat(double x, double y) {

@@ -62,11 +62,32 @@ class ScenarioBuilder {
     s_.obstacles.push_back(ObstacleInfo{x, y, r, vx, vy, bounce});
     return *this;
   }
+  /// Any obstacle, e.g. a polygon or a wall (see box()).
+  ScenarioBuilder& obstacle(ObstacleInfo o) {
+    s_.obstacles.push_back(std::move(o));
+    return *this;
+  }
   Scenario build() const { return s_; }
 
  private:
   Scenario s_;
 };
+
+/// The axis-aligned box [x0, x1] x [y0, y1] as the loader makes it: a polygon
+/// about its centre.
+inline ObstacleInfo box(double x0, double y0, double x1, double y1, double vx = 0.0, double vy = 0.0,
+                        bool bounce = false) {
+  ObstacleInfo o;
+  o.shape = ShapeKind::Polygon;
+  o.x = 0.5 * (x0 + x1);
+  o.y = 0.5 * (y0 + y1);
+  const double hx = 0.5 * (x1 - x0), hy = 0.5 * (y1 - y0);
+  o.points = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
+  o.vx = vx;
+  o.vy = vy;
+  o.bounce = bounce;
+  return o;
+}
 
 /// A valid command for robot `id` at step `k`.
 inline Command command(std::uint32_t id, std::int64_t k, double heading, double speed, Mode mode = Mode::Align,

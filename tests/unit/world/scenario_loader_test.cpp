@@ -3,6 +3,8 @@
 // issue; these are representative cases.)
 #include "shoal/world/scenario_loader.hpp"
 
+#include "shoal/world/shape.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <string>
@@ -119,27 +121,75 @@ TEST(ScenarioLoader, GivenThePapersNewThreatsScenario_WhenLoaded_ThenThreatsAppe
   EXPECT_NE(std::find(times.begin(), times.end(), 41.0), times.end());
 }
 
-TEST(ScenarioLoader, GivenABoxAndAWall_WhenLoaded_ThenTheyBecomeCirclesCoveringTheShape) {
+TEST(ScenarioLoader, GivenABoxAndAWall_WhenLoaded_ThenEachIsOneExactShapeAboutTheCentreOfItsBoundingBox) {
   const Scenario s = parse_scenario(ScenarioText()
                                         .set(13, "  - box: {min: [14, 1], max: [18, 3]}")
                                         .set(14, "  - wall: {from: [1, 9], to: [7, 9], thickness: 0.5}")
                                         .set(15, "")
                                         .text(),
                                     "s.yaml");
-  ASSERT_GT(s.obstacles.size(), 2u);
-  for (const auto& o : s.obstacles) {
-    const bool in_box = o.x > 14.0 && o.x < 18.0 && o.y > 1.0 && o.y < 3.0;
-    const bool on_wall = o.y == 9.0 && o.x >= 1.0 && o.x <= 7.0 && o.radius == 0.25;
-    EXPECT_TRUE(in_box || on_wall) << o.x << "," << o.y;
-  }
-  // the wall has no gaps: consecutive circles overlap
-  std::vector<double> xs;
-  for (const auto& o : s.obstacles)
-    if (o.y == 9.0) xs.push_back(o.x);
-  std::sort(xs.begin(), xs.end());
-  EXPECT_EQ(xs.front(), 1.0);
-  EXPECT_EQ(xs.back(), 7.0);
-  for (std::size_t i = 1; i < xs.size(); ++i) EXPECT_LE(xs[i] - xs[i - 1], 0.5);
+  ASSERT_EQ(s.obstacles.size(), 2u);
+  const ObstacleInfo& box = s.obstacles[0];
+  EXPECT_EQ(box.shape, ShapeKind::Polygon);
+  EXPECT_EQ(box.x, 16.0);
+  EXPECT_EQ(box.y, 2.0);
+  EXPECT_EQ(box.points, (std::vector<Vec2>{{-2, -1}, {2, -1}, {2, 1}, {-2, 1}}));
+  EXPECT_DOUBLE_EQ(area(shape_of(box)), 8.0);
+  const ObstacleInfo& wall = s.obstacles[1];
+  EXPECT_EQ(wall.shape, ShapeKind::Wall);
+  EXPECT_EQ(wall.radius, 0.25);
+  EXPECT_EQ(wall.x, 4.0);
+  EXPECT_EQ(wall.y, 9.0);
+  EXPECT_EQ(wall.points, (std::vector<Vec2>{{-3, 0}, {3, 0}}));
+  // the wall is every point within 0.25 m of its segment: the same extent its old circles had
+  EXPECT_DOUBLE_EQ(signed_distance(shape_of(wall), {0.0, 9.0}), 0.75);
+  EXPECT_DOUBLE_EQ(signed_distance(shape_of(wall), {4.0, 8.0}), 0.75);
+}
+
+TEST(ScenarioLoader, GivenARotatedBoxAPolygonAndAPath_WhenLoaded_ThenTheShapesAreExactAndThePathIsKept) {
+  const Scenario s = parse_scenario(ScenarioText()
+                                        .set(13, "  - box: {center: [15, 5], size: [4, 2], angle: 90}")
+                                        .set(14, "  - polygon: {vertices: [[1, 1], [1, 4], [4, 4], [4, 3], [2, 3], [2, 1]]}")
+                                        .set(15, "    path: {waypoints: [[6, 3], [6, 6]], speed: 0.5, loop: true}")
+                                        .text(),
+                                    "s.yaml");
+  ASSERT_EQ(s.obstacles.size(), 2u);
+  const Shape rotated = shape_of(s.obstacles[0]);
+  EXPECT_DOUBLE_EQ(area(rotated), 8.0);
+  const Bounds b = bounds(rotated);  // 4 x 2 turned a quarter: 2 wide, 4 tall
+  EXPECT_NEAR(b.min.x, 14.0, 1e-12);
+  EXPECT_NEAR(b.max.y, 7.0, 1e-12);
+  const ObstacleInfo& poly = s.obstacles[1];
+  EXPECT_EQ(poly.shape, ShapeKind::Polygon);
+  EXPECT_GT(polygon_signed_area(shape_of(poly).points), 0.0) << "written clockwise, stored counter-clockwise";
+  EXPECT_DOUBLE_EQ(area(shape_of(poly)), 5.0);
+  EXPECT_EQ(poly.x, 2.5);  // the centre of its bounding box [1, 4] x [1, 4]
+  EXPECT_EQ(poly.waypoints, (std::vector<Vec2>{{6, 3}, {6, 6}}));
+  EXPECT_EQ(poly.path_speed, 0.5);
+  EXPECT_TRUE(poly.loop);
+  EXPECT_TRUE(moves(poly));
+}
+
+TEST(ScenarioErrors, GivenBadNewShapesAndPaths_WhenParsed_ThenEachIsNamed) {
+  EXPECT_EQ(ScenarioText().set(13, "  - polygon: {vertices: [[1, 1], [4, 4], [4, 1], [1, 4]]}").set(14, "").set(15, "").error(),
+            "s.yaml:13: obstacles[0].polygon.vertices: edges cross or touch (not a simple polygon)");
+  EXPECT_EQ(ScenarioText().set(13, "  - polygon: {vertices: [[1, 1], [4, 4]]}").set(14, "").set(15, "").error(),
+            "s.yaml:13: obstacles[0].polygon.vertices: must be a list of at least 3 points [x, y]");
+  EXPECT_EQ(ScenarioText().set(13, "  - box: {center: [5, 5], size: [0, 2]}").set(14, "").set(15, "").error(),
+            "s.yaml:13: obstacles[0].box.size: must be > 0 in x and y");
+  EXPECT_EQ(ScenarioText().set(13, "  - box: {center: [5, 5], size: [1, 2], min: [1, 1]}").set(14, "").set(15, "").error(),
+            "s.yaml:13: obstacles[0].box.max: is missing");
+  EXPECT_EQ(ScenarioText().append("    velocity: [1, 0]").append("    path: {waypoints: [[6, 3]], speed: 1}").error(),
+            "s.yaml:17: obstacles[0].path: cannot be combined with velocity");
+  EXPECT_EQ(ScenarioText().append("    path: {waypoints: [[60, 3]], speed: 1}").error(),
+            "s.yaml:16: obstacles[0].path.waypoints[0]: (60, 3) is outside the arena");
+  EXPECT_EQ(ScenarioText().append("    path: {waypoints: [[6, 3]], speed: 0}").error(),
+            "s.yaml:16: obstacles[0].path.speed: must be > 0 (got 0)");
+  EXPECT_EQ(ScenarioText().append("    path: {waypoints: [], speed: 1}").error(),
+            "s.yaml:16: obstacles[0].path.waypoints: must be a non-empty list of points [x, y]");
+  // a robot inside a rotated box's corner region that its bounding box alone would not decide
+  EXPECT_EQ(ScenarioText().set(11, "    position: [15, 6.5]").append("  - box: {center: [15, 5], size: [4, 2], angle: 90}").error(),
+            "s.yaml:11: robots[1].position: (15, 6.5) is inside obstacle 1 (the box spanning (14, 3) to (16, 7))");
 }
 
 TEST(ScenarioLoader, GivenRandomRobots_WhenLoadedTwiceWithTheSameSeed_ThenThePlacementIsIdenticalAndValid) {
@@ -199,16 +249,16 @@ TEST(ScenarioErrors, GivenARobotOutsideTheArena_WhenParsed_ThenItsPositionIsReje
 
 TEST(ScenarioErrors, GivenARobotInsideAnObstacle_WhenParsed_ThenItsPositionIsRejected) {
   EXPECT_EQ(ScenarioText().set(11, "    position: [5.5, 8]").error(),
-            "s.yaml:11: robots[1].position: (5.5, 8) is inside obstacle circle 0 at (5, 8)");
+            "s.yaml:11: robots[1].position: (5.5, 8) is inside obstacle 0 (the circle at (5, 8), radius 1)");
   // its body overlapping the obstacle's edge also counts
   EXPECT_EQ(ScenarioText().set(11, "    position: [6.1, 8]").error(),
-            "s.yaml:11: robots[1].position: (6.1, 8) is inside obstacle circle 0 at (5, 8)");
+            "s.yaml:11: robots[1].position: (6.1, 8) is inside obstacle 0 (the circle at (5, 8), radius 1)");
 }
 
-TEST(ScenarioErrors, GivenARobotInTheGapBetweenABoxsCircles_WhenParsed_ThenItIsInsideTheBox) {
-  // Cells of 1 m leave 0.207 m between four inscribed circles: room for a 0.2 m robot.
+TEST(ScenarioErrors, GivenARobotInsideABox_WhenParsed_ThenItIsInsideTheBox) {
+  // (13, 6) was in the 0.207 m gap between four of the box's old 1 m circles
   EXPECT_EQ(ScenarioText().set(11, "    position: [13, 6]").append("  - box: {min: [12, 5], max: [15, 8]}").error(),
-            "s.yaml:11: robots[1].position: (13, 6) is inside obstacle 1 (the box from (12, 5) to (15, 8))");
+            "s.yaml:11: robots[1].position: (13, 6) is inside obstacle 1 (the box spanning (12, 5) to (15, 8))");
   // a body touching the box's edge from outside counts too
   EXPECT_NE(ScenarioText().set(11, "    position: [11.9, 6]").append("  - box: {min: [12, 5], max: [15, 8]}").error(),
             "");
@@ -233,12 +283,15 @@ TEST(ScenarioErrors, GivenAnEmptyDocument_WhenParsed_ThenLineOneIsNamed) {
   EXPECT_EQ(ScenarioText().drop(1, 15).append("# nothing").error(), "s.yaml:1: (root): must be a mapping");
 }
 
-TEST(ScenarioErrors, GivenABoxOfAbsurdlyManyCells_WhenParsed_ThenItIsRefusedBeforeAllocating) {
-  // 1e-4 m cells: 1e8 circles for a 1 m box, refused by counting, not by running out of memory.
-  EXPECT_EQ(ScenarioText().append("  - box: {min: [14, 1], max: [15, 2]}").append("cell: 0.0001").error(),
-            "s.yaml:16: obstacles[1]: the box in cells of 0.0001 m makes 1e+08 circles: more than 200000 obstacle "
-            "circles in all");
-  EXPECT_NE(ScenarioText().append("  - wall: {from: [1, 1], to: [19, 1], thickness: 0.000001}").error(), "");
+TEST(ScenarioErrors, GivenTheOldCellSize_WhenParsed_ThenItIsAcceptedAndChangesNothing) {
+  // boxes used to be cut into circles of `cell`; a tiny cell asked for 1e8 of them
+  const Scenario tiny =
+      parse_scenario(ScenarioText().append("  - box: {min: [14, 1], max: [15, 2]}").append("cell: 0.0001").text(), "s.yaml");
+  const Scenario plain = parse_scenario(ScenarioText().append("  - box: {min: [14, 1], max: [15, 2]}").text(), "s.yaml");
+  ASSERT_EQ(tiny.obstacles.size(), 2u);
+  EXPECT_EQ(tiny.obstacles[1].points, plain.obstacles[1].points);
+  EXPECT_EQ(ScenarioText().append("cell: 0").error(), "s.yaml:16: cell: must be > 0 (got 0)");
+  EXPECT_EQ(ScenarioText().append("  - wall: {from: [1, 1], to: [19, 1], thickness: 0.000001}").error(), "");
 }
 
 TEST(ScenarioErrors, GivenDuplicateIds_WhenParsed_ThenTheSecondIsRejected) {
@@ -270,9 +323,9 @@ TEST(ScenarioErrors, GivenAThreatAppearingAfterTMax_WhenParsed_ThenItIsRejected)
 
 TEST(ScenarioErrors, GivenAnObstacleWithTwoShapesOrNone_WhenParsed_ThenItIsRejected) {
   EXPECT_EQ(ScenarioText().append("    box: {min: [1, 1], max: [2, 2]}").error(),
-            "s.yaml:13: obstacles[0]: needs exactly one of circle, box, wall");
+            "s.yaml:13: obstacles[0]: needs exactly one of circle, box, polygon, wall");
   EXPECT_EQ(ScenarioText().append("  - velocity: [1, 0]").error(),
-            "s.yaml:16: obstacles[1]: needs exactly one of circle, box, wall");
+            "s.yaml:16: obstacles[1]: needs exactly one of circle, box, polygon, wall");
 }
 
 TEST(ScenarioErrors, GivenAMissingSection_WhenParsed_ThenItIsNamed) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "scenario_builder.hpp"
+#include "shoal/world/shape.hpp"
 #include "shoal/world/world.hpp"
 
 namespace shoal::world {
@@ -42,6 +43,13 @@ Scenario random_world(std::uint64_t seed) {
     b.obstacle(w * u(rng), h * u(rng), r, moving ? 3.0 * (u(rng) - 0.5) : 0.0, moving ? 3.0 * (u(rng) - 0.5) : 0.0,
                u(rng) < 0.5);
   }
+  const int boxes = static_cast<int>(u(rng) * 6);
+  for (int k = 0; k < boxes; ++k) {
+    const bool moving = u(rng) < 0.4;
+    const double x = w * u(rng), y = h * u(rng);
+    b.obstacle(test::box(x, y, x + 0.3 + 12.0 * u(rng), y + 0.3 + 4.0 * u(rng), moving ? 2.0 * (u(rng) - 0.5) : 0.0,
+                         moving ? 2.0 * (u(rng) - 0.5) : 0.0, true));
+  }
   const int threats = 1 + static_cast<int>(u(rng) * 5);
   for (int k = 0; k < threats; ++k) b.threat(w * u(rng), h * u(rng), u(rng) < 0.5 ? 0.0 : 3.0 * u(rng));
   return b.build();
@@ -62,9 +70,11 @@ void expect_same_view(const SensorView& a, const SensorView& b, const std::strin
   }
   ASSERT_EQ(a.obstacles.size(), b.obstacles.size()) << where;
   for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
-    ASSERT_EQ(a.obstacles[i].x, b.obstacles[i].x) << where;
-    ASSERT_EQ(a.obstacles[i].y, b.obstacles[i].y) << where;
-    ASSERT_EQ(a.obstacles[i].radius, b.obstacles[i].radius) << where;
+    ASSERT_EQ(a.obstacles[i].x0, b.obstacles[i].x0) << where;
+    ASSERT_EQ(a.obstacles[i].y0, b.obstacles[i].y0) << where;
+    ASSERT_EQ(a.obstacles[i].x1, b.obstacles[i].x1) << where;
+    ASSERT_EQ(a.obstacles[i].y1, b.obstacles[i].y1) << where;
+    ASSERT_EQ(a.obstacles[i].piece, b.obstacles[i].piece) << where;
   }
   ASSERT_EQ(a.threats.size(), b.threats.size()) << where;
   for (std::size_t i = 0; i < a.threats.size(); ++i) {
@@ -100,7 +110,8 @@ TEST(SensingProperty, GivenRandomWorlds_WhenEveryRobotSenses_ThenNothingLiesBeyo
           ++checked_robots;
         }
         for (const auto& o : v.obstacles) {
-          ASSERT_LE(std::hypot(o.x - sx, o.y - sy) - o.radius, R + tol) << where << ": obstacle surface beyond R_s";
+          ASSERT_LE(std::hypot(o.x0 - sx, o.y0 - sy), R + tol) << where << ": obstacle boundary beyond R_s";
+          ASSERT_LE(std::hypot(o.x1 - sx, o.y1 - sy), R + tol) << where << ": obstacle boundary beyond R_s";
           ++checked_obstacles;
         }
         for (const auto& t : v.threats) {
@@ -116,12 +127,15 @@ TEST(SensingProperty, GivenRandomWorlds_WhenEveryRobotSenses_ThenNothingLiesBeyo
         ASSERT_GE(v.robots.size(), robots_within) << where;
         // (moving obstacles only at step 0, where their position is known here;
         // later, agreement with the brute-force scan covers them)
+        // every obstacle whose boundary comes within R_s gives at least one piece
+        // (curves are sensed as chords, up to kChordDeviation off the curve)
         std::size_t obstacles_within = 0;
         for (const auto& o : sc.obstacles) {
-          if (step > 0 && (o.vx != 0.0 || o.vy != 0.0)) continue;
-          if (std::hypot(o.x - sx, o.y - sy) - o.radius < R - tol) ++obstacles_within;
+          if (step > 0 && moves(o)) continue;
+          if (std::abs(signed_distance(shape_of(o), {sx, sy})) < R - kChordDeviation) ++obstacles_within;
         }
-        ASSERT_GE(v.obstacles.size(), obstacles_within) << where;
+        const std::size_t pieces = v.obstacles.empty() ? 0 : v.obstacles.back().piece + 1;
+        ASSERT_GE(pieces, obstacles_within) << where;
         std::size_t threats_within = 0;
         for (const auto& t : sc.threats)
           if (grid.time() + 1e-9 >= t.appear_at_s && std::hypot(t.x - sx, t.y - sy) < R - tol) ++threats_within;

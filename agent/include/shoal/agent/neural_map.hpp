@@ -51,6 +51,11 @@ class NeuralMap {
   /// Sets I on every cell whose square meets the open disk (x, y, r); when the
   /// disk meets no cell square's interior (r tiny), the cell holding its centre.
   void set_disk_input(double x, double y, double r, double value);
+  /// Sets I on every cell whose square (half-open, as above) holds a point of the
+  /// segment (x0, y0)-(x1, y1): a sensed piece of obstacle boundary. A segment
+  /// along a cell line marks the cells on its upper side only, as lattice_cell
+  /// assigns a point on the line.
+  void set_segment_input(double x0, double y0, double x1, double y1, double value);
   /// Sets I on cells lying outside the arena.
   void set_outside_input(const Arena& arena, double value);
 

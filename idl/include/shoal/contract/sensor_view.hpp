@@ -25,11 +25,16 @@ struct SensedRobot {
   std::int32_t hierarchy = kNoHierarchy;
 };
 
-/// A circular obstacle (eq. 3 with lambda_o = radius^2), current position.
+/// One segment of an obstacle's boundary clipped to the sensing disk
+/// (docs/world.md, "Sensing"): a straight edge, or a chord of a curved one
+/// (its ends on the true curve, within 1 cm of it). Segments of one connected
+/// piece of boundary carry the same `piece` number and follow each other.
 struct SensedObstacle {
-  double x = 0.0;
-  double y = 0.0;
-  double radius = 0.0;
+  double x0 = 0.0;  ///< [m]
+  double y0 = 0.0;
+  double x1 = 0.0;
+  double y1 = 0.0;
+  std::uint32_t piece = 0;  ///< numbered from 0 within the view
 };
 
 struct SensedThreat {

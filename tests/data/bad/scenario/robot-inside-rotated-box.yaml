@@ -1,10 +1,9 @@
-# bad: a box cut into 1e12 circles (cell 1e-4 m)
+# bad: a robot inside a rotated box (outside the box its corners would span unrotated)
 arena: {width: 70, height: 70}
-cell: 0.0001
 threats:
   - {position: [15, 15]}
 robots:
   - {id: 1, position: [19, 20]}
   - {id: 2, position: [23, 21]}
 obstacles:
-  - box: {min: [40, 40], max: [60, 60]}
+  - box: {center: [23, 18], size: [8, 1], angle: 90}

@@ -1,0 +1,9 @@
+# bad: a polygon of two vertices
+arena: {width: 70, height: 70}
+threats:
+  - {position: [15, 15]}
+robots:
+  - {id: 1, position: [19, 20]}
+  - {id: 2, position: [23, 21]}
+obstacles:
+  - polygon: {vertices: [[40, 40], [50, 50]]}
