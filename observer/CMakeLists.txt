@@ -13,7 +13,7 @@ add_library(shoal::observer ALIAS shoal_observer)
 target_include_directories(shoal_observer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(shoal_observer PUBLIC cxx_std_20)
 target_compile_definitions(shoal_observer PRIVATE SHOAL_VERSION="${SHOAL_VERSION_STRING}")
-target_link_libraries(shoal_observer PUBLIC shoal::contract PRIVATE nlohmann_json::nlohmann_json fmt::fmt shoal::observer_assets)
+target_link_libraries(shoal_observer PUBLIC shoal::contract PRIVATE shoal::world nlohmann_json::nlohmann_json fmt::fmt shoal::observer_assets)
 shoal_warnings(shoal_observer)
 
 if(SHOAL_BUILD_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)

@@ -47,7 +47,20 @@ RunInfo from_wire(const wire::RunInfo& w) {
   info.max_speed = w.max_speed();
   info.robot_ids = w.robot_ids();
   for (const auto& o : w.obstacles()) {
-    info.obstacles.push_back(ObstacleInfo{o.x(), o.y(), o.radius(), o.vx(), o.vy(), o.bounce()});
+    ObstacleInfo x{o.x(), o.y(), o.radius(), o.vx(), o.vy(), o.bounce()};
+    for (const auto& p : o.points()) x.points.push_back({p.x(), p.y()});
+    for (const auto& p : o.waypoints()) x.waypoints.push_back({p.x(), p.y()});
+    x.path_speed = o.path_speed();
+    x.loop = o.path_loop();
+    // a shape the points cannot make (only a faulty peer sends one) reads as a circle
+    if (o.shape() == wire::SHAPE_POLYGON && x.points.size() >= 3) {
+      x.shape = ShapeKind::Polygon;
+    } else if (o.shape() == wire::SHAPE_WALL && x.points.size() == 2) {
+      x.shape = ShapeKind::Wall;
+    } else {
+      x.points.clear();
+    }
+    info.obstacles.push_back(std::move(x));
   }
   for (const auto& t : w.threats()) info.threats.push_back(ThreatInfo{t.x(), t.y(), t.appear_at_s()});
   info.method = w.method();

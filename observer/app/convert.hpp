@@ -22,7 +22,8 @@ struct EndMarker {
 };
 
 /// Values outside the IDL enumerations (only a faulty peer sends them) read
-/// as the safest value: mode Align, status Lost, event CommandRejected.
+/// as the safest value: mode Align, status Lost, event CommandRejected, and an
+/// obstacle shape its points cannot make reads as a circle.
 WorldState from_wire(const wire::WorldState& w);
 RunInfo from_wire(const wire::RunInfo& w);
 EndMarker from_wire(const wire::RunEnd& w);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "shoal/observer/sensing_groups.hpp"
+#include "shoal/world/shape.hpp"
 
 namespace shoal::observer {
 namespace {
@@ -61,6 +62,8 @@ Summary compute_summary(const RunRecord& run, const EnergyModel& energy) {
   std::map<std::uint32_t, double> last_speed;
   double energy_j = 0.0;
   const double dt = info.dt_s;
+  std::vector<world::Shape> static_shapes;
+  for (const auto& o : info.obstacles) static_shapes.push_back(world::shape_of(o));
   for (std::size_t k = 0; k < run.states.size(); ++k) {
     const WorldState& st = run.states[k];
     for (const auto& e : st.events) {
@@ -70,18 +73,16 @@ Summary compute_summary(const RunRecord& run, const EnergyModel& energy) {
     }
     std::vector<std::pair<double, double>> pts;
     pts.reserve(st.robots.size());
-    std::vector<std::pair<double, double>> obstacle_pos(info.obstacles.size());
-    for (std::size_t i = 0; i < info.obstacles.size(); ++i) obstacle_pos[i] = {info.obstacles[i].x, info.obstacles[i].y};
+    // every obstacle where it is this step: clearance is measured to its true surface
+    std::vector<world::Shape> shapes = static_shapes;
     for (const auto& m : st.moving_obstacles) {
-      if (m.index < obstacle_pos.size()) obstacle_pos[m.index] = {m.x, m.y};
+      if (m.index < shapes.size()) shapes[m.index] = world::shape_at(info.obstacles[m.index], m.x, m.y);
     }
     const bool counting = !s.escape_time_s || st.time_s < *s.escape_time_s - 1e-9;
     for (const auto& r : st.robots) {
       pts.emplace_back(r.x, r.y);
-      for (std::size_t i = 0; i < obstacle_pos.size(); ++i) {
-        const double c = std::hypot(r.x - obstacle_pos[i].first, r.y - obstacle_pos[i].second) -
-                         info.obstacles[i].radius - info.robot_radius;
-        min_clear = std::min(min_clear, c);
+      for (const auto& shape : shapes) {
+        min_clear = std::min(min_clear, world::signed_distance(shape, {r.x, r.y}) - info.robot_radius);
       }
       const double prev = last_speed.count(r.id) ? last_speed[r.id] : 0.0;
       if (counting && dt > 0.0) energy_j += energy.power(r.speed, std::abs(r.speed - prev) / dt) * dt;

@@ -10,6 +10,7 @@
 #include "shoal/observer/generated/replay_template.hpp"
 #include "shoal/observer/markup_escape.hpp"
 #include "shoal/observer/trajectory_svg.hpp"
+#include "shoal/world/shape.hpp"
 
 namespace shoal::observer {
 
@@ -110,7 +111,17 @@ json build_data(const RunRecord& run, const ReplayOptions& opts) {
 
   json obstacles = json::array();
   for (const auto& o : info.obstacles) {
-    obstacles.push_back({milli(o.x), milli(o.y), milli(o.radius), milli(o.vx), milli(o.vy), o.bounce ? 1 : 0});
+    // [x, y, radius, vx, vy, bounce, moves, outline]: the outline relative to (x, y), flat x, y pairs
+    // (empty for a circle)
+    json outline = json::array();
+    if (o.shape != ShapeKind::Circle) {
+      for (const Vec2& p : world::outline(world::shape_at(o, 0.0, 0.0), 0.02)) {
+        outline.push_back(milli(p.x));
+        outline.push_back(milli(p.y));
+      }
+    }
+    obstacles.push_back({milli(o.x), milli(o.y), milli(o.radius), milli(o.vx), milli(o.vy), o.bounce ? 1 : 0,
+                         moves(o) ? 1 : 0, outline});
   }
   j["obstacles"] = obstacles;
   json threats = json::array();
@@ -167,7 +178,7 @@ json build_data(const RunRecord& run, const ReplayOptions& opts) {
   bool exact = true;
   for (std::size_t i = 0; i < info.obstacles.size(); ++i) {
     const auto& o = info.obstacles[i];
-    if (o.vx == 0.0 && o.vy == 0.0) continue;
+    if (!moves(o)) continue;
     json x = json::array(), y = json::array();
     for (const auto f : frames) {
       bool e = false;

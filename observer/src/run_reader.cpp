@@ -165,6 +165,22 @@ double finite_field(const json& j, const char* key, const std::string& source, s
   return v;
 }
 
+/// A list of finite [x, y] pairs.
+std::vector<Vec2> read_points(const json& j, const char* key, const std::string& source) {
+  const auto list = field<json>(j, key, source);
+  if (!list.is_array()) throw RunReadError(source + ": key '" + key + "' must be a list of [x, y]");
+  std::vector<Vec2> out;
+  for (const json& p : list) {
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+      throw RunReadError(source + ": key '" + key + "' must be a list of [x, y]");
+    }
+    const Vec2 v{p[0].get<double>(), p[1].get<double>()};
+    if (!std::isfinite(v.x) || !std::isfinite(v.y)) throw RunReadError(source + ": key '" + key + "' must be finite");
+    out.push_back(v);
+  }
+  return out;
+}
+
 /// Index of the state stamped `t` (exact within float noise), else the last before it.
 std::optional<std::size_t> state_at_time(const std::vector<WorldState>& states, double t) {
   if (states.empty()) return std::nullopt;
@@ -380,10 +396,29 @@ RunInfo parse_run_info(const std::string& json_text, const std::string& source) 
     ob.x = finite_field(o, "x", where);
     ob.y = finite_field(o, "y", where);
     ob.radius = finite_field(o, "radius", where);
-    if (!(ob.radius > 0.0)) throw RunReadError(where + ".radius must be > 0");
     ob.vx = finite_field(o, "vx", where, 0.0);
     ob.vy = finite_field(o, "vy", where, 0.0);
     ob.bounce = field<bool>(o, "bounce", where, false);
+    // run directories written before obstacles had shapes hold circles only
+    const auto shape = field<std::string>(o, "shape", where, std::string("circle"));
+    if (shape == "circle") {
+      ob.shape = ShapeKind::Circle;
+    } else if (shape == "polygon") {
+      ob.shape = ShapeKind::Polygon;
+    } else if (shape == "wall") {
+      ob.shape = ShapeKind::Wall;
+    } else {
+      throw RunReadError(where + ".shape must be circle, polygon or wall (got '" + shape + "')");
+    }
+    if (ob.shape != ShapeKind::Polygon && !(ob.radius > 0.0)) throw RunReadError(where + ".radius must be > 0");
+    if (ob.shape != ShapeKind::Circle) ob.points = read_points(o, "points", where);
+    if (ob.shape == ShapeKind::Polygon && ob.points.size() < 3) throw RunReadError(where + ".points: a polygon needs 3 or more");
+    if (ob.shape == ShapeKind::Wall && ob.points.size() != 2) throw RunReadError(where + ".points: a wall has 2 ends");
+    if (o.contains("waypoints")) {
+      ob.waypoints = read_points(o, "waypoints", where);
+      ob.path_speed = finite_field(o, "path_speed", where);
+      ob.loop = field<bool>(o, "loop", where, false);
+    }
     info.obstacles.push_back(ob);
   }
   const auto threats = field<json>(j, "threats", source);
@@ -424,7 +459,7 @@ RunRecord read_run_dir(const fs::path& dir, RunReadReport* report_out) {
   if (!has_status) rebuild_status(run);
 
   const bool any_moving = std::any_of(run.info.obstacles.begin(), run.info.obstacles.end(),
-                                      [](const ObstacleInfo& o) { return o.vx != 0.0 || o.vy != 0.0; });
+                                      [](const ObstacleInfo& o) { return moves(o); });
   if (fs::exists(dir / "obstacles.csv")) {
     read_obstacles(dir / "obstacles.csv", run);
   } else if (any_moving) {

@@ -26,6 +26,12 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
 
 }  // namespace
 
+nlohmann::ordered_json points_json(const std::vector<Vec2>& points) {
+  auto a = nlohmann::ordered_json::array();
+  for (const Vec2& p : points) a.push_back({p.x, p.y});
+  return a;
+}
+
 std::string run_info_json(const RunInfo& info) {
   nlohmann::ordered_json j;
   j["schema"] = "shoal.run_info/1";
@@ -42,7 +48,15 @@ std::string run_info_json(const RunInfo& info) {
   j["robot_ids"] = info.robot_ids;
   auto obstacles = nlohmann::ordered_json::array();
   for (const auto& o : info.obstacles) {
-    obstacles.push_back({{"x", o.x}, {"y", o.y}, {"radius", o.radius}, {"vx", o.vx}, {"vy", o.vy}, {"bounce", o.bounce}});
+    nlohmann::ordered_json x = {{"x", o.x}, {"y", o.y}, {"radius", o.radius}, {"vx", o.vx}, {"vy", o.vy}, {"bounce", o.bounce}};
+    x["shape"] = std::string(to_string(o.shape));
+    if (o.shape != ShapeKind::Circle) x["points"] = points_json(o.points);
+    if (!o.waypoints.empty()) {
+      x["waypoints"] = points_json(o.waypoints);
+      x["path_speed"] = o.path_speed;
+      x["loop"] = o.loop;
+    }
+    obstacles.push_back(x);
   }
   j["obstacles"] = obstacles;
   auto threats = nlohmann::ordered_json::array();
@@ -65,7 +79,7 @@ RunWriter::RunWriter(std::filesystem::path dir, const RunInfo& info) : dir_(std:
   events_ = open_for_write(dir_ / "events.csv");
   events_ << "t,step,kind,robot_id,other,detail\n";
   bool any_moving = false;
-  for (const auto& o : info.obstacles) any_moving = any_moving || o.vx != 0.0 || o.vy != 0.0;
+  for (const auto& o : info.obstacles) any_moving = any_moving || moves(o);
   if (any_moving) {
     obstacles_ = open_for_write(dir_ / "obstacles.csv");
     obstacles_ << "t,index,x,y\n";

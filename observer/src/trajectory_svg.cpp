@@ -9,6 +9,7 @@
 #include <set>
 
 #include "shoal/observer/markup_escape.hpp"
+#include "shoal/world/shape.hpp"
 
 namespace shoal::observer {
 
@@ -114,7 +115,7 @@ class FigureWriter {
     panel_h_ = arena_h_ * scale_;
     for (std::size_t i = 0; i < run.info.obstacles.size(); ++i) {
       const ObstacleInfo& o = run.info.obstacles[i];
-      if (o.vx != 0.0 || o.vy != 0.0) moving_.push_back(i);
+      if (moves(o)) moving_.push_back(i);
     }
     for (const auto& [id, track] : tracks_) {
       for (const auto& p : track) {
@@ -297,24 +298,43 @@ class FigureWriter {
            format_length(length).c_str());
   }
 
+  // The obstacle's true outline with its reference point at `at`: a circle
+  // element for a circle, else a polygon (curves as chords within 2 cm).
+  static void append_shape(std::string& out, const char* cls, const ObstacleInfo& o, Point at, const PanelFrame& f,
+                           std::string_view fill, const char* stroke, const char* extra = "") {
+    if (o.shape == ShapeKind::Circle) {
+      append(out, "<circle class=\"%s\" cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"%s\" stroke=\"%s\"%s/>\n", cls,
+             f.px(at.x), f.py(at.y), o.radius * f.scale, std::string(fill).c_str(), stroke, extra);
+      return;
+    }
+    std::string points;
+    for (const Vec2& p : world::outline(world::shape_at(o, at.x, at.y), 0.02)) {
+      append(points, "%s%.2f,%.2f", points.empty() ? "" : " ", f.px(p.x), f.py(p.y));
+    }
+    append(out, "<polygon class=\"%s\" points=\"%s\" fill=\"%s\" stroke=\"%s\"%s/>\n", cls, points.c_str(),
+           std::string(fill).c_str(), stroke, extra);
+  }
+
+  // Half the smaller side of the obstacle's bounding box: the swept band's half width.
+  static double half_extent(const ObstacleInfo& o) {
+    const world::Bounds b = world::bounds(world::shape_at(o, 0.0, 0.0));
+    return 0.5 * std::min(b.max.x - b.min.x, b.max.y - b.min.y);
+  }
+
   void write_obstacles(std::string& out, const Panel& panel, const PanelFrame& f) const {
     out += "<g class=\"obstacles\">\n";
-    // A moving box or wall is many circles with one velocity: one arrow per 3 m of it is enough.
-    std::vector<std::pair<Point, std::size_t>> arrows;
     for (std::size_t i = 0; i < run_.info.obstacles.size(); ++i) {
       const ObstacleInfo& o = run_.info.obstacles[i];
       const bool moving = std::find(moving_.begin(), moving_.end(), i) != moving_.end();
       if (!moving) {
-        append(out, "<circle class=\"obstacle-static\" cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"%s\" stroke=\"#555\"/>\n",
-               f.px(o.x), f.py(o.y), o.radius * f.scale, kStaticObstacleFill.data());
+        append_shape(out, "obstacle-static", o, {o.x, o.y}, f, kStaticObstacleFill, "#555");
         continue;
       }
       if (!panel.has_state) {
-        append(out, "<circle class=\"obstacle-moving\" cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"%s\" stroke=\"#8a4b0f\"/>\n",
-               f.px(o.x), f.py(o.y), o.radius * f.scale, kMovingObstacleFill.data());
+        append_shape(out, "obstacle-moving", o, {o.x, o.y}, f, kMovingObstacleFill, "#8a4b0f");
         continue;
       }
-      // Swept path up to the panel's time: the band the body covered, and its centre line.
+      // Swept path up to the panel's time: the band the body covered, and its reference point's line.
       std::string points;
       Point kept = obstacle_position(run_, 0, i);
       append(points, "%.1f,%.1f", f.px(kept.x), f.py(kept.y));
@@ -327,7 +347,7 @@ class FigureWriter {
       append(out,
              "<polyline class=\"obstacle-swept\" points=\"%s\" fill=\"none\" stroke=\"%s\" stroke-opacity=\"0.15\" "
              "stroke-width=\"%.2f\" stroke-linecap=\"round\" stroke-linejoin=\"round\"/>\n",
-             points.c_str(), kMovingObstacleFill.data(), 2.0 * o.radius * f.scale);
+             points.c_str(), kMovingObstacleFill.data(), 2.0 * half_extent(o) * f.scale);
       append(out,
              "<polyline class=\"obstacle-path\" points=\"%s\" fill=\"none\" stroke=\"#8a4b0f\" stroke-width=\"1\" "
              "stroke-dasharray=\"4 3\"/>\n",
@@ -339,24 +359,12 @@ class FigureWriter {
       }
       for (const auto s : ghosts) {
         if (s == panel.state) continue;
-        const Point g = obstacle_position(run_, s, i);
-        append(out,
-               "<circle class=\"obstacle-ghost\" cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"none\" stroke=\"#8a4b0f\" "
-               "stroke-dasharray=\"3 2\" stroke-opacity=\"0.8\"/>\n",
-               f.px(g.x), f.py(g.y), o.radius * f.scale);
+        append_shape(out, "obstacle-ghost", o, obstacle_position(run_, s, i), f, "none", "#8a4b0f",
+                     " stroke-dasharray=\"3 2\" stroke-opacity=\"0.8\"");
       }
       const Point now = obstacle_position(run_, panel.state, i);
-      append(out, "<circle class=\"obstacle-moving\" cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"%s\" stroke=\"#8a4b0f\"/>\n",
-             f.px(now.x), f.py(now.y), o.radius * f.scale, kMovingObstacleFill.data());
-      bool near_arrow = false;
-      for (const auto& [at, j] : arrows) {
-        const ObstacleInfo& other = run_.info.obstacles[j];
-        near_arrow = near_arrow || (other.vx == o.vx && other.vy == o.vy && std::hypot(at.x - now.x, at.y - now.y) < 3.0);
-      }
-      if (!near_arrow) {
-        write_motion_arrow(out, panel, f, i, now);
-        arrows.push_back({now, i});
-      }
+      append_shape(out, "obstacle-moving", o, now, f, kMovingObstacleFill, "#8a4b0f");
+      write_motion_arrow(out, panel, f, i, now);
     }
     out += "</g>\n";
   }
@@ -378,8 +386,10 @@ class FigureWriter {
     if (norm <= 0.0) return;
     const double ux = dx / norm;
     const double uy = dy / norm;
-    const double start = o.radius;
-    const double end = o.radius + std::max(1.5, 0.6 * o.radius);
+    // from the body's edge along the motion (its farthest point that way) outwards
+    double start = 0.0;
+    for (const Vec2& p : world::outline(world::shape_at(o, 0.0, 0.0), 0.05)) start = std::max(start, p.x * ux + p.y * uy);
+    const double end = start + std::max(1.5, 0.6 * start);
     const double x1 = f.px(now.x + ux * start), y1 = f.py(now.y + uy * start);
     const double x2 = f.px(now.x + ux * end), y2 = f.py(now.y + uy * end);
     // Head: two short strokes back from the tip, +-25 degrees (page y points down).
@@ -578,12 +588,13 @@ Point obstacle_position(const RunRecord& run, std::size_t state_index, std::size
       }
     }
   }
-  if (exact != nullptr) *exact = (o.vx == 0.0 && o.vy == 0.0);
+  if (exact != nullptr) *exact = !moves(o);
   const double t = state_index < run.states.size() ? run.states[state_index].time_s : 0.0;
   Point p{o.x + o.vx * t, o.y + o.vy * t};
-  if (o.bounce) {
-    p.x = reflect(p.x, o.radius, run.info.arena.width - o.radius);
-    p.y = reflect(p.y, o.radius, run.info.arena.height - o.radius);
+  if (o.bounce) {  // the whole body reflects when its bounding box reaches a wall
+    const world::Bounds b = world::bounds(world::shape_at(o, 0.0, 0.0));
+    p.x = reflect(p.x, -b.min.x, run.info.arena.width - b.max.x);
+    p.y = reflect(p.y, -b.min.y, run.info.arena.height - b.max.y);
   }
   return p;
 }

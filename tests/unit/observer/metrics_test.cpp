@@ -95,6 +95,28 @@ TEST(Clearance, GivenStaticAndMovingObstacles_WhenSummarised_ThenTheSmallestSurf
   EXPECT_NEAR(compute_summary(b.build()).min_clearance_m, 1.3, 1e-12);
 }
 
+TEST(Clearance, GivenABoxAndAWall_WhenSummarised_ThenClearanceIsMeasuredToTheirTrueSurfaces) {
+  ObstacleInfo box;  // [10, 14] x [10, 12], moving
+  box.shape = ShapeKind::Polygon;
+  box.x = 12.0;
+  box.y = 11.0;
+  box.points = {{-2, -1}, {2, -1}, {2, 1}, {-2, 1}};
+  box.vx = 1.0;
+  ObstacleInfo wall;  // from (30, 0) to (30, 20), 1 m thick
+  wall.shape = ShapeKind::Wall;
+  wall.x = 30.0;
+  wall.y = 10.0;
+  wall.radius = 0.5;
+  wall.points = {{0, -10}, {0, 10}};
+  RunRecordBuilder b = RunRecordBuilder().robots({1, 2}).threat(0.0, 0.0).obstacle(box).obstacle(wall);
+  // under the box's edge between where its old 1 m circles bulged: 0.7 - 0.2 = 0.5 to the true edge
+  b.state(false).robot(1, 13.0, 9.3).robot(2, 28.0, 5.0).moving_obstacle(0, 12.0, 11.0);
+  // the box moved 5 m right: the robot is (0.3, 0.36) off its lower left corner; the wall side stays 1.5 m off
+  b.state(false).robot(1, 14.7, 9.64).robot(2, 28.0, 5.0).moving_obstacle(0, 17.0, 11.0);
+  const double corner = std::hypot(0.3, 0.36) - 0.2;
+  EXPECT_NEAR(compute_summary(b.build()).min_clearance_m, std::min(0.5, corner), 1e-12);
+}
+
 TEST(PathLength, GivenARobotMoving_WhenSummarised_ThenItsPathIsTheSumOfStepDistances) {
   RunRecordBuilder b = RunRecordBuilder().robots({1, 2}).threat(0.0, 0.0);
   b.state(false).robot(1, 0.0, 0.0).robot(2, 50.0, 50.0);

@@ -1,5 +1,7 @@
 #include "shoal/observer/replay_html.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -191,12 +193,40 @@ TEST(ReplayHtml, GivenMovingObstaclesThreatsAndEvents_WhenEmbedded_ThenEachFrame
   ASSERT_EQ(data["moving"].size(), 1u);
   EXPECT_EQ(data["moving"][0]["index"], 1);
   EXPECT_EQ(data["moving"][0]["x"], json::array({10000, 9900, 9800, 9700}));
-  EXPECT_EQ(data["obstacles"][1], json::array({10000, 5000, 1000, -1000, 0, 1}));
+  // [x, y, radius, vx, vy, bounce, moves, outline]: a circle has no outline list
+  EXPECT_EQ(data["obstacles"][1], json::array({10000, 5000, 1000, -1000, 0, 1, 1, json::array()}));
   EXPECT_EQ(data["threats"][1], json::array({8000, 8000, 250}));
   ASSERT_EQ(data["events"].size(), 1u);
   EXPECT_EQ(data["events"][0][1], "threat_appeared");
   EXPECT_EQ(data["events"][0][0], 300);
   EXPECT_TRUE(data["notes"].empty());  // positions were recorded: no fallback note
+}
+
+TEST(ReplayHtml, GivenABoxAndAWall_WhenEmbedded_ThenEachCarriesItsTrueOutlineRelativeToItsReferencePoint) {
+  RunRecord run = small_run(2, 1);
+  ObstacleInfo box;
+  box.shape = ShapeKind::Polygon;
+  box.x = 5.0;
+  box.y = 5.0;
+  box.points = {{-2, -1}, {2, -1}, {2, 1}, {-2, 1}};
+  ObstacleInfo wall;
+  wall.shape = ShapeKind::Wall;
+  wall.x = 10.0;
+  wall.y = 5.0;
+  wall.radius = 0.5;
+  wall.points = {{-3, 0}, {3, 0}};
+  run.info.obstacles = {box, wall};
+  const json data = json::parse(replay_data_json(run));
+  EXPECT_EQ(data["obstacles"][0][7], json::array({-2000, -1000, 2000, -1000, 2000, 1000, -2000, 1000}));
+  EXPECT_EQ(data["obstacles"][0][6], 0);
+  // the stadium: every outline vertex 0.5 m from the segment (-3, 0)-(3, 0), to the millimetre
+  const json& ring = data["obstacles"][1][7];
+  ASSERT_GT(ring.size(), 16u);
+  for (std::size_t k = 0; k + 1 < ring.size(); k += 2) {
+    const double x = ring[k].get<double>() / 1000.0, y = ring[k + 1].get<double>() / 1000.0;
+    const double d = std::abs(x) <= 3.0 ? std::abs(y) : std::hypot(std::abs(x) - 3.0, y);
+    EXPECT_NEAR(d, 0.5, 0.0011) << x << "," << y;
+  }
 }
 
 TEST(ReplayHtml, GivenNoLandscapes_WhenEmbedded_ThenTheLandscapeObjectIsEmpty) {

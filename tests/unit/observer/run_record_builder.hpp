@@ -62,6 +62,11 @@ class RunRecordBuilder {
     run_.states.back().events.push_back(WorldEvent{kind, robot_id, other, ""});
     return *this;
   }
+  /// Any obstacle (a polygon, a wall).
+  RunRecordBuilder& obstacle(ObstacleInfo o) {
+    run_.info.obstacles.push_back(std::move(o));
+    return *this;
+  }
   RunRecordBuilder& moving_obstacle(std::uint32_t index, double x, double y) {
     run_.states.back().moving_obstacles.push_back(ObstaclePosition{index, x, y});
     return *this;

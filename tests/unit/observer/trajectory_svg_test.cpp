@@ -178,6 +178,39 @@ TEST(TrajectorySvg, GivenAMovingObstacle_WhenDrawn_ThenItHasASweptPathAndGhostsA
   EXPECT_EQ(svg.find("not recorded"), std::string::npos);
 }
 
+TEST(TrajectorySvg, GivenAMovingBox_WhenDrawn_ThenItIsOneRigidPolygonAtItsRecordedPlace) {
+  RunBuilder b(40.0, 40.0);
+  ObstacleInfo box;  // 4 x 2 about (30, 20), moving left
+  box.shape = ShapeKind::Polygon;
+  box.x = 30.0;
+  box.y = 20.0;
+  box.points = {{-2, -1}, {2, -1}, {2, 1}, {-2, 1}};
+  box.vx = -1.0;
+  RunRecord run = b.build();
+  run.info.obstacles.push_back(box);
+  for (int k = 0; k < 10; ++k) {
+    WorldState s;
+    s.step = k;
+    s.time_s = k;
+    s.robots = {robot(1, 5.0, 30.0, Mode::Align)};
+    s.moving_obstacles = {{0, 30.0 - k, 20.0}};
+    run.states.push_back(s);
+  }
+  run.info.robot_ids = {1};
+  SvgOptions opts;
+  opts.snapshot_times_s = {9.0};
+  opts.panels_per_row = 1;
+  const std::string svg = trajectory_svg(run, opts);
+  // at t = 9 the box spans x in [19, 23], y in [19, 21]: its four corners, in page pixels
+  const auto px = [](double x) { return 16.0 + 34.0 + x * (420.0 / 40.0); };
+  char corner[96];
+  std::snprintf(corner, sizeof corner, "<polygon class=\"obstacle-moving\" points=\"%.2f,", px(19.0));
+  EXPECT_NE(svg.find(corner), std::string::npos) << corner;
+  EXPECT_EQ(count(svg, "<polygon class=\"obstacle-moving\""), 1);
+  EXPECT_EQ(count(svg, "<circle class=\"obstacle-moving\""), 0);
+  EXPECT_EQ(count(svg, "class=\"obstacle-motion\""), 1);  // one arrow for the one body
+}
+
 TEST(TrajectorySvg, GivenAnArena_WhenDrawn_ThenTheScaleBarIsANiceLengthInMetres) {
   RunBuilder wide(70.0, 70.0);
   wide.step({robot(1, 1.0, 1.0, Mode::Align)});
