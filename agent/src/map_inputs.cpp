@@ -6,7 +6,7 @@
 namespace shoal::agent {
 
 void stamp_obstacles(NeuralMap& map, const SensorView& view, double value) {
-  for (const auto& o : view.obstacles) map.set_disk_input(o.x, o.y, o.radius, value);
+  for (const auto& o : view.obstacles) map.set_segment_input(o.x0, o.y0, o.x1, o.y1, value);
 }
 
 void stamp_robot_bodies(NeuralMap& map, const SensorView& view, double reach, double value,

@@ -9,7 +9,8 @@
 
 namespace shoal::agent {
 
-/// Every sensed obstacle: `value` on the cells its disk meets.
+/// Every sensed piece of obstacle boundary: `value` on the cells whose square
+/// holds a point of the segment (NeuralMap::set_segment_input).
 void stamp_obstacles(NeuralMap& map, const SensorView& view, double value);
 
 /// Robots within `reach` of the robot are bodies in the way: `value` at
