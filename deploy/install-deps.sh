@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libnlopt-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   openssl iproute2 procps python3 jq bc librsvg2-bin linux-perf
   clang libclang-rt-14-dev

@@ -1,5 +1,7 @@
 # shoal-study: seeded cases, batch runs (threads calling the in-process
 # runner), the paper's tables and figures, report.md/.html.
+# NLopt (Debian libnlopt-dev): the derivative-free optimiser of `calibrate`
+find_package(NLopt REQUIRED CONFIG)
 add_library(shoal_study_core STATIC
   case_generator.cpp
   param_overrides.cpp
@@ -18,6 +20,12 @@ add_library(shoal_study_core STATIC
   paper_plan.cpp
   paper_report.cpp
   paper_command.cpp
+  calibration_space.cpp
+  calibration_objective.cpp
+  calibration_log.cpp
+  calibration_search.cpp
+  calibration_report.cpp
+  calibrate_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/engine_fingerprint.cpp
 )
 target_include_directories(shoal_study_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -37,7 +45,7 @@ add_custom_command(
 target_compile_features(shoal_study_core PUBLIC cxx_std_20)
 target_link_libraries(shoal_study_core
   PUBLIC shoal::world shoal::agent shoal::observer shoal::sim_runner
-  PRIVATE fmt::fmt spdlog::spdlog yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE fmt::fmt spdlog::spdlog yaml-cpp nlohmann_json::nlohmann_json Threads::Threads NLopt::nlopt CLI11::CLI11)
 shoal_warnings(shoal_study_core)
 
 add_executable(shoal-study main.cpp)

@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "calibrate_command.hpp"
 #include "case_generator.hpp"
 #include "paper_command.hpp"
 #include "run_command.hpp"
@@ -98,12 +99,21 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   paper->add_flag("--fresh", po.fresh, "redo every run, even those already finished");
 
+  shoal::study::CalibrateCommandOptions co;
+  co.jobs = cores;
+  auto* calibrate = shoal::study::add_calibrate_subcommand(app, co);
+
   if (const auto code = shoal::cli::parse(app, argc, argv)) return *code;
   spdlog::set_default_logger(spdlog::stderr_color_mt("shoal-study"));
   spdlog::set_level(spdlog::level::from_str(log_level));
   const bool tty = isatty(STDERR_FILENO) == 1;
 
   if (*cases) return write_cases(family, count, first_seed, cases_out);
+  if (*calibrate) {
+    co.tty = tty;
+    for (int i = 0; i < argc; ++i) co.command_line += (i ? " " : "") + std::string(i ? argv[i] : "shoal-study");
+    return shoal::study::calibrate_command(co);
+  }
   if (*run) {
     ro.families = split_commas(families);
     ro.out = run_out;

@@ -83,10 +83,11 @@ ExecReport execute_runs(const fs::path& study_dir, const std::vector<RunSpec>& p
       todo.push_back(i);
     }
   }
-  spdlog::info("{} runs: {} already done (reused), {} to run on {} thread(s)", plan.size(), report.reused, todo.size(),
-               opt.jobs);
+  spdlog::log(opt.progress_out == stderr ? spdlog::level::info : spdlog::level::debug,
+              "{} runs: {} already done (reused), {} to run on {} thread(s)", plan.size(), report.reused, todo.size(),
+              opt.jobs);
 
-  Progress progress(todo.size(), opt.tty);
+  Progress progress(todo.size(), opt.tty, opt.progress_out);
   std::atomic<std::size_t> next{0};
   std::mutex errors_mutex;
   auto worker = [&] {

@@ -5,6 +5,7 @@
 // and method is reused, not redone.
 
 #include <cstddef>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@ struct ExecOptions {
   int jobs = 1;           ///< worker threads
   bool fresh = false;     ///< redo every run even when a matching result exists
   bool tty = false;       ///< progress bar (else plain lines)
+  std::FILE* progress_out = stderr;  ///< where progress goes (a calibration sends its many small batches elsewhere)
 };
 
 struct ExecReport {
