@@ -48,7 +48,11 @@ Base resolve_base(const CalibrateCommandOptions& opt) {
   b.method = methods.front();
   b.params = opt.base_params_file.empty() ? agent::AgentParams{} : agent::load_params(opt.base_params_file);
   std::vector<std::string> sets = opt.sets;
-  if (sets.empty() && opt.base_params_file.empty()) sets = paper_as_written_overrides();
+  // the switches are the proposed controller's; another method (e.g. one that
+  // already is the paper as written) starts from its own defaults
+  if (sets.empty() && opt.base_params_file.empty() && b.method == agent::Method::Proposed) {
+    sets = paper_as_written_overrides();
+  }
   b.params = apply_overrides(b.params, parse_overrides(sets));
   if (!opt.base_params_file.empty()) b.text = "--base-params " + opt.base_params_file;
   for (const auto& s : sets) {
@@ -260,7 +264,8 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateCommandOptions& opt) 
                 "base parameters YAML; given, the built-in paper-as-written overrides are not applied")
       ->check(CLI::ExistingFile);
   c->add_option("--set", opt.sets,
-                "base override key=value, repeatable; given, replaces the built-in paper-as-written overrides")
+                "base override key=value, repeatable; given, replaces the built-in paper-as-written overrides "
+                "(applied to proposed only when neither --set nor --base-params is given)")
       ->allow_extra_args(false);
   c->add_option("--families", opt.families, "comma-separated case families")->delimiter(',')->capture_default_str();
   c->add_option("--tuning-cases", opt.tuning_cases, "tuning cases per family")->check(CLI::Range(1, 10000))

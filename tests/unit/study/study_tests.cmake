@@ -8,5 +8,9 @@ if(TARGET shoal_study_core)
       study/param_overrides_test.cpp
       study/progress_test.cpp
       study/report_document_test.cpp
+      study/calibration_space_test.cpp
+      study/calibration_objective_test.cpp
+      study/calibration_log_test.cpp
+      study/calibration_search_test.cpp
     LIBS shoal_study_core)
 endif()
