@@ -6,7 +6,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/study_lib.sh"
 study_setup study_cli
 S=$SHOAL_BIN/shoal-study
 
-for sub in "" cases run paper calibrate; do
+for sub in "" cases run calibrate paper; do
   # shellcheck disable=SC2086
   $S $sub --help >"$WORK/help.txt" || shoal_fail "shoal-study $sub --help exited with $?"
   grep -q "Usage" "$WORK/help.txt" || shoal_fail "shoal-study $sub --help prints no usage"
