@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "calibrate_command.hpp"
 #include "case_generator.hpp"
 #include "generalize_command.hpp"
 #include "paper_command.hpp"
@@ -117,6 +118,9 @@ int main(int argc, char** argv) {
   gen->add_option("--set", go.sets, "override one parameter, key=value; repeatable")->allow_extra_args(false);
   gen->add_flag("--fresh", go.fresh, "redo every run, even those already finished");
   gen->add_flag("--dry-run", go.dry_run, "print the runs (case, method) and run nothing");
+  shoal::study::CalibrateCommandOptions co;
+  co.jobs = cores;
+  auto* calibrate = shoal::study::add_calibrate_subcommand(app, co);
 
   if (const auto code = shoal::cli::parse(app, argc, argv)) return *code;
   spdlog::set_default_logger(spdlog::stderr_color_mt("shoal-study"));
@@ -124,6 +128,11 @@ int main(int argc, char** argv) {
   const bool tty = isatty(STDERR_FILENO) == 1;
 
   if (*cases) return write_cases(family, count, first_seed, cases_out);
+  if (*calibrate) {
+    co.tty = tty;
+    for (int i = 0; i < argc; ++i) co.command_line += (i ? " " : "") + std::string(i ? argv[i] : "shoal-study");
+    return shoal::study::calibrate_command(co);
+  }
   if (*run) {
     ro.families = split_commas(families);
     ro.out = run_out;

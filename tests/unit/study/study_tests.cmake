@@ -10,5 +10,9 @@ if(TARGET shoal_study_core)
       study/report_document_test.cpp
       study/layout_families_test.cpp
       study/generalize_report_test.cpp
+      study/calibration_space_test.cpp
+      study/calibration_objective_test.cpp
+      study/calibration_log_test.cpp
+      study/calibration_search_test.cpp
     LIBS shoal_study_core yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 endif()
