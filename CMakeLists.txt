@@ -18,6 +18,7 @@ option(SHOAL_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(ShoalWarnings)
+include(ShoalVersion)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)

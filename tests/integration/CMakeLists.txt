@@ -14,7 +14,7 @@ function(shoal_shell_test name script)
     ENVIRONMENT "SHOAL_BIN=${PROJECT_BINARY_DIR}/bin;SHOAL_SOURCE=${PROJECT_SOURCE_DIR};SHOAL_BUILD=${PROJECT_BINARY_DIR}")
 endfunction()
 
-foreach(area core dds security hosts faults viz study bench)
+foreach(area core dds security hosts faults viz study bench install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
   endif()

@@ -20,11 +20,11 @@ shoal_warnings(shoal_bench_division_floor)
 
 add_executable(shoal-bench-binn binn_kernel_bench.cpp)
 target_link_libraries(shoal-bench-binn PRIVATE shoal_bench_scalar_shunting shoal_bench_division_floor shoal::agent
-                                               benchmark::benchmark)
+                                               shoal::version benchmark::benchmark)
 shoal_warnings(shoal-bench-binn)
 
 if(SHOAL_BUILD_DDS)
   add_executable(shoal-bench-sizes wire_sizes.cpp)
-  target_link_libraries(shoal-bench-sizes PRIVATE shoal::agent shoal::world shoal::contract_wire CLI11::CLI11)
+  target_link_libraries(shoal-bench-sizes PRIVATE shoal::agent shoal::world shoal::contract_wire shoal::cli_support)
   shoal_warnings(shoal-bench-sizes)
 endif()

@@ -17,6 +17,7 @@
 #include "division_floor.hpp"
 #include "scalar_shunting.hpp"
 #include "shoal/agent/shunting_grid.hpp"
+#include "shoal/cli/version.hpp"
 
 namespace {
 
@@ -120,9 +121,14 @@ BENCHMARK(BM_ScalarReference)->Arg(70)->Arg(17);
 
 int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--version") {
+      std::printf("shoal-bench-binn %s\n", shoal::version_text().c_str());
+      return 0;
+    }
     if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
       std::printf(
           "shoal-bench-binn: BINN neuron updates/s, kernel vs scalar reference (70x70 and 17x17, double)\n"
+          "Usage: shoal-bench-binn [--benchmark_<flag>=<value>]...\n"
           "Options are Google Benchmark's, e.g. --benchmark_format=json, --benchmark_min_time=0.5,\n"
           "--benchmark_repetitions=3. Exit 1 when kernel and reference disagree in any bit.\n");
       benchmark::Initialize(&argc, argv);  // prints the library's own flags too

@@ -16,6 +16,7 @@
 
 #include "shoal/agent/controller.hpp"
 #include "shoal/agent/params_io.hpp"
+#include "shoal/cli/usage.hpp"
 #include "shoal/world/scenario_loader.hpp"
 #include "shoal/world/world.hpp"
 
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
   app.add_option("--method", method_name, "controller method")->capture_default_str();
   app.add_option("--max-steps", max_steps, "stop after this many steps (0: the whole run)")
       ->check(CLI::NonNegativeNumber);
+  shoal::cli::add_standard_flags(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

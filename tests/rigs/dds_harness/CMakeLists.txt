@@ -1,7 +1,8 @@
 # shoal-dds-harness: a bare Fast DDS lock-step harness (issue 7). One world,
 # one optional observer and one process per agent, per-agent topics, the
 # message sizes and QoS profiles of shoal, and no shoal code: it links only
-# Fast DDS, so deploy/bench.sh can show what the middleware alone costs.
+# Fast DDS (and, for --version, the header-only command-line conventions and
+# the version string), so deploy/bench.sh can show what the middleware alone costs.
 if(NOT SHOAL_BUILD_DDS)
   return()
 endif()
@@ -27,7 +28,7 @@ add_executable(shoal-dds-harness
   harness_world.cpp
   harness_agent.cpp
   harness_observer.cpp)
-target_link_libraries(shoal-dds-harness PRIVATE shoal_harness_wire CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json
+target_link_libraries(shoal-dds-harness PRIVATE shoal_harness_wire shoal::cli_support CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json
                       Threads::Threads)
 target_compile_features(shoal-dds-harness PRIVATE cxx_std_20)
 shoal_warnings(shoal-dds-harness)

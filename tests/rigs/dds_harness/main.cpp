@@ -19,6 +19,7 @@
 #include "harness_agent.hpp"
 #include "harness_observer.hpp"
 #include "harness_world.hpp"
+#include "shoal/cli/usage.hpp"
 
 namespace {
 
@@ -102,6 +103,7 @@ int main(int argc, char** argv) {
   auto* o = app.add_subcommand("observer", "reads the world's state topic until the end marker");
   add_participant_options(*o, observer);
 
+  shoal::cli::add_standard_flags(app);
   app.allow_extras();  // top level only (set after the subcommands): named in the error below
   constexpr const char* usage = "Usage: shoal-dds-harness [--log-level L] world|agent|observer [OPTIONS]\n";
   try {
