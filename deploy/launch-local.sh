@@ -85,7 +85,7 @@ if [[ -z $domain ]]; then
 fi
 if [[ -z $out ]]; then
   name=$(basename "$scenario" .yaml)
-  out="$SHOAL_SOURCE/runs/$name-$(date +%Y%m%d-%H%M%S)-$$"
+  out="$SHOAL_RUNS/$name-$(date +%Y%m%d-%H%M%S)-$$"
 fi
 mkdir -p "$out/logs" || exit 1
 : > "$out/logs/pids"
@@ -184,6 +184,7 @@ trap 'forward_interrupt TERM' TERM
 trap shoal_on_exit EXIT
 
 shoal_log "run directory $out, DDS domain $domain, $(wc -w <<< "$ids") robots"
+shoal_log "programs in $SHOAL_BIN"
 next_participant
 start_proc observer "$out/logs/observer.log" "$SHOAL_BIN/shoal-observer" --out "$out" "${agent_common[@]}" "${pid_args[@]}"
 next_participant

@@ -76,7 +76,7 @@ if [[ -n ${want[server]:-} ]]; then
   [[ -n $server_address ]] || die_usage "the server role needs --server-address IP[:PORT]"
   command -v fast-discovery-server >/dev/null || die_usage "fast-discovery-server not found (Debian package fastdds-tools)"
 fi
-[[ -n $out ]] || out="$SHOAL_SOURCE/runs/host-$(hostname)-$(date +%Y%m%d-%H%M%S)-$$"
+[[ -n $out ]] || out="$SHOAL_RUNS/host-$(hostname)-$(date +%Y%m%d-%H%M%S)-$$"
 mkdir -p "$out/logs" || exit 1
 [[ -n $qos ]] && qos=$(cd "$(dirname "$qos")" && pwd)/$(basename "$qos")
 [[ -n $secure ]] && secure=$(cd "$secure" && pwd)

@@ -25,6 +25,8 @@ usage() { sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "make-profile: $*" >&2; exit 2; }
 
 mode="" out="" peers="" server="" base=$here/../qos/shoal.xml max_per_host=64 interfaces=()
+# An installed tree has the profiles at share/shoal/qos, beside share/shoal/deploy.
+[[ -f $base ]] || base=$here/../../qos/shoal.xml
 while (($#)); do
   case $1 in
     -h|--help) usage; exit 0 ;;

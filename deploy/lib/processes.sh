@@ -1,7 +1,7 @@
 # Shared shell code of the deploy scripts (launch-local.sh, bench.sh,
 # hosts/launch-host.sh) and, through tests/integration/lib.sh, of the tests:
 # DDS domain ids and the processes a script starts. Source it; it defines
-# functions only (plus SHOAL_SOURCE/SHOAL_BIN defaults).
+# functions only (plus SHOAL_SOURCE/SHOAL_BIN/SHOAL_RUNS defaults).
 #
 #   shoal_log MSG...            a time-stamped line on stderr
 #   shoal_alloc_domain VAR      reserve a DDS domain id for this shell's lifetime
@@ -14,7 +14,16 @@
 #   shoal_on_exit               an EXIT trap: stop tracked processes
 
 SHOAL_SOURCE=${SHOAL_SOURCE:-$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)}
-SHOAL_BIN=${SHOAL_BIN:-$SHOAL_SOURCE/build/bin}
+# From the source tree the programs are in build/bin and runs go to runs/; from
+# an installed tree (SHOAL_SOURCE is then PREFIX/share/shoal) they are in
+# PREFIX/bin and runs go to ./runs.
+if [[ -f $SHOAL_SOURCE/CMakeLists.txt ]]; then
+  SHOAL_BIN=${SHOAL_BIN:-$SHOAL_SOURCE/build/bin}
+  SHOAL_RUNS=${SHOAL_RUNS:-$SHOAL_SOURCE/runs}
+else
+  SHOAL_BIN=${SHOAL_BIN:-$(cd "$SHOAL_SOURCE/../../bin" 2>/dev/null && pwd)}
+  SHOAL_RUNS=${SHOAL_RUNS:-$PWD/runs}
+fi
 SHOAL_TRACKED_PIDS=()
 SHOAL_TRACKED_PIDFILES=()
 

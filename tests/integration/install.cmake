@@ -1,2 +1,6 @@
-# Installing shoal: every program's --version and --help.
+# Installing shoal: every program's --version and --help; the installed CMake
+# package used by another project; the .deb packages run from an unpacked
+# root.
 shoal_shell_test(install_version_help install/version_help.sh LABELS install TIMEOUT 60)
+shoal_shell_test(install_consumer install/consumer.sh LABELS install TIMEOUT 300)
+shoal_shell_test(install_deb install/deb.sh LABELS install TIMEOUT 240)
