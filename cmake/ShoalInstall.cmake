@@ -72,7 +72,7 @@ install(FILES ${PROJECT_BINARY_DIR}/cmake/shoalConfig.cmake ${PROJECT_BINARY_DIR
         COMPONENT dev)
 
 # The programs a user runs (the test rigs and benchmarks stay in the build tree).
-foreach(program shoal-sim shoal-study shoal-plot shoal-binn shoal-agent shoal-world shoal-observer)
+foreach(program shoal-sim shoal-study shoal-plot shoal-binn shoal-agent shoal-world shoal-observer shoal-manifest)
   if(TARGET ${program})
     install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
   endif()

@@ -8,3 +8,7 @@ foreach(tool ${SHOAL_TOOLS})
     add_subdirectory(${tool})
   endif()
 endforeach()
+
+# shoal-manifest is part of the deploy scripts (launch-host.sh --manifest,
+# systemd/install-units.sh), so it is built whatever SHOAL_TOOLS says.
+add_subdirectory(manifest)

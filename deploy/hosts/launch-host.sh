@@ -8,12 +8,18 @@
 #       [--domain D] [--qos FILE] [--secure DIR] [--server-address IP[:PORT]]
 #       [--method M] [--params F] [--realtime [--rate X]] [--start-timeout S]
 #       [--step-timeout S] [--transport T] [--bin DIR] [--log-level L]
+#   deploy/hosts/launch-host.sh --manifest F --host NAME [--out DIR] [--scenario F] [--method M]
+#       [--params F] [--realtime [--rate X]] [--start-timeout S] [--step-timeout S] [--bin DIR]
+#       [--log-level L]
 #
 #   ROLES    comma list of world, observer, agents, server
 #   IDS      agent ids run here: 1-7 | 1,3,5 | 8-13,20 | all (all robots of --scenario)
 #   --qos    the profile from deploy/hosts/make-profile.sh; the same file on every host
 #   --secure credentials directory holding this host's identities (deploy/security/)
 #   --server-address  server role: where fast-discovery-server listens (default port 11811)
+#   --manifest  swarm manifest (docs/install.md): it gives this host's roles, agents, domain,
+#               security bundle, and the discovery profile (written to OUT/qos-manifest.xml);
+#               shoal-manifest checks it first (file:line: field: reason, exit 2)
 #
 # Exit code: 0 when every process exited 0, 130 when interrupted, 2 on bad arguments, 1 otherwise.
 set -uo pipefail
@@ -21,11 +27,12 @@ set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/../lib/processes.sh"
 
-usage() { sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,/^[^#]/{/^#/p}' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die_usage() { echo "launch-host: $*" >&2; exit 2; }
 
 roles="" scenario="" agent_spec="" out="" domain="" qos="" secure="" server_address="" method="shoal"
 params="" realtime=0 rate="" start_timeout="" step_timeout="" transport="" log_level="info"
+manifest="" host_name=""
 while (($#)); do
   case $1 in
     -h|--help) usage; exit 0 ;;
@@ -46,10 +53,29 @@ while (($#)); do
     --transport) transport=${2:?}; shift ;;
     --bin) SHOAL_BIN=${2:?}; shift ;;
     --log-level) log_level=${2:?}; shift ;;
+    --manifest) manifest=${2:?--manifest needs a file}; shift ;;
+    --host) host_name=${2:?--host needs a name}; shift ;;
     *) die_usage "unknown argument $1 (see --help)" ;;
   esac
   shift
 done
+
+# A manifest gives what the options would: this host's share of the swarm.
+manifest_mode=""
+if [[ -n $manifest ]]; then
+  [[ -n $host_name ]] || die_usage "--manifest needs --host NAME"
+  [[ -z $roles$agent_spec$domain$qos$secure$server_address ]] \
+    || die_usage "--manifest gives roles, agents, domain, QoS and security: not --roles, --agents, --domain, --qos, --secure or --server-address too"
+  [[ -x $SHOAL_BIN/shoal-manifest ]] || die_usage "$SHOAL_BIN/shoal-manifest not found (build first, or give --bin)"
+  share=$("$SHOAL_BIN/shoal-manifest" host "$manifest" "$host_name" ${scenario:+--scenario "$scenario"}) || exit 2
+  declare -A m=()
+  while IFS='=' read -r key value; do m[$key]=$value; done <<<"$share"
+  roles=${m[roles]} agent_spec=${m[agents]} domain=${m[domain]} secure=${m[security]}
+  server_address=${m[server_address]} manifest_mode=${m[discovery]}
+  [[ -n $scenario ]] || scenario=${m[scenario]}
+elif [[ -n $host_name ]]; then
+  die_usage "--host needs --manifest"
+fi
 
 declare -A want=()
 IFS=, read -r -a role_list <<<"$roles"
@@ -78,6 +104,17 @@ if [[ -n ${want[server]:-} ]]; then
 fi
 [[ -n $out ]] || out="$SHOAL_RUNS/host-$(hostname)-$(date +%Y%m%d-%H%M%S)-$$"
 mkdir -p "$out/logs" || exit 1
+if [[ -n $manifest_mode ]]; then
+  profile_args=()
+  case $manifest_mode in
+    server) profile_args=(--server "$server_address") ;;
+    peers)  # make-profile.sh reaches 64 participants per host unless told more
+      profile_args=(--peers "${m[peers]}")
+      ((m[max_per_host] > 64)) && profile_args+=(--max-per-host "${m[max_per_host]}") ;;
+  esac
+  "$here/make-profile.sh" "$manifest_mode" "$out/qos-manifest.xml" "${profile_args[@]}" > /dev/null || exit 1
+  qos=$out/qos-manifest.xml
+fi
 [[ -n $qos ]] && qos=$(cd "$(dirname "$qos")" && pwd)/$(basename "$qos")
 [[ -n $secure ]] && secure=$(cd "$secure" && pwd)
 
@@ -154,7 +191,7 @@ if [[ -n ${want[world]:-} ]]; then
   [[ -n $step_timeout ]] && world_args+=(--step-timeout "$step_timeout")
   start_proc world "$SHOAL_BIN/shoal-world" "${world_args[@]}"
 fi
-shoal_log "host $(hostname): roles $roles${agent_ids:+, agents ${agent_ids[*]}}; domain $domain; logs in $out/logs"
+shoal_log "host ${host_name:-$(hostname)}: roles $roles${agent_ids:+, agents ${agent_ids[*]}}; domain $domain; logs in $out/logs"
 
 # Reap children as they end; the discovery server (if any) is stopped once the others are done.
 began=$SECONDS

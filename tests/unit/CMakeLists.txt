@@ -91,3 +91,10 @@ shoal_add_test_when_library_has(shoal_observer_tests observer/trajectory_svg_tes
 shoal_add_test_when_library_has(shoal_observer_tests observer/replay_html_test.cpp shoal_observer src/replay_html.cpp)
 shoal_add_test_when_library_has(shoal_observer_tests observer/run_reader_test.cpp shoal_observer src/run_reader.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/study/study_tests.cmake OPTIONAL)  # study helper: tests of tools/study
+
+# The swarm manifest's checks (tools/manifest).
+if(TARGET shoal_swarm_manifest)
+  shoal_unit_test(shoal_manifest_tests
+    SOURCES manifest/swarm_manifest_test.cpp
+    LIBS shoal_swarm_manifest)
+endif()

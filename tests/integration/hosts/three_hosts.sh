@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Issue 5, networked hosts: three hosts as network namespaces joined by a bridge (the bridge sits in
+# Networked hosts: three hosts as network namespaces joined by a bridge (the bridge sits in
 # a fourth, "switch" namespace: no address or link is added outside the namespaces). Host 1 runs
-# the world and the observer, hosts 2 and 3 split the 13 agents, each through
-# deploy/hosts/launch-host.sh, over UDPv4 only (shared memory off, so every sample crosses the
+# the world and the observer, hosts 2 and 3 split the 13 agents, as one swarm manifest says
+# (checked by shoal-manifest; each host runs deploy/hosts/launch-host.sh --manifest F --host hI),
+# over UDPv4 only (shared memory off, so every sample crosses the
 # virtual network). The trajectories must be byte-identical to the single-host lock-step run.
 #   three_hosts.sh multicast   simple discovery over multicast
 #   three_hosts.sh server      Fast DDS Discovery Server on host 1; multicast switched off on every
@@ -27,7 +28,7 @@ pass() { echo "ok   [$TEST_NAME]: $*"; }
 ((EUID == 0)) || fail "needs root for ip netns (CI runs as root)"
 command -v ip >/dev/null || fail "ip (iproute2) is required"
 command -v jq >/dev/null || fail "jq is required"
-for b in shoal-world shoal-agent shoal-observer; do [[ -x $SHOAL_BIN/$b ]] || fail "$SHOAL_BIN/$b is not built"; done
+for b in shoal-world shoal-agent shoal-observer shoal-manifest; do [[ -x $SHOAL_BIN/$b ]] || fail "$SHOAL_BIN/$b is not built"; done
 [[ $mode == multicast ]] || command -v fast-discovery-server >/dev/null || fail "fast-discovery-server (fastdds-tools) is required"
 if [[ $secure == 1 ]]; then
   for b in shoal-world shoal-agent shoal-observer; do
@@ -95,16 +96,6 @@ for i in 1 2 3; do
 done
 pass "three hosts ${subnet}1-3 on a bridge (namespaces $tag-*), multicast $([[ $mode != multicast ]] && echo off || echo on)"
 
-# --- the profile every process uses
-if [[ $mode == server ]]; then
-  "$SHOAL_SOURCE/deploy/hosts/make-profile.sh" server "$work/profile.xml" --server "${subnet}1:11811" >/dev/null
-elif [[ $mode == peers ]]; then
-  "$SHOAL_SOURCE/deploy/hosts/make-profile.sh" peers "$work/profile.xml" --peers "${subnet}1,${subnet}2,${subnet}3" >/dev/null
-else
-  "$SHOAL_SOURCE/deploy/hosts/make-profile.sh" multicast "$work/profile.xml" >/dev/null
-fi
-grep -q '<useBuiltinTransports>false</useBuiltinTransports>' "$work/profile.xml" || fail "profile keeps the builtin transports"
-
 if [[ $secure == 1 ]]; then
   # Each host gets only its own identities, as an operator would hand them out.
   "$SHOAL_SOURCE/deploy/security/make-credentials.sh" 13 "$work/creds" >/dev/null || fail "make-credentials.sh failed"
@@ -113,23 +104,38 @@ if [[ $secure == 1 ]]; then
   "$bundle" "$work/creds" "$work/bundle-h2" agent_1-7 >/dev/null || fail "bundle for host 2 failed"
   "$bundle" "$work/creds" "$work/bundle-h3" agent_8-13 >/dev/null || fail "bundle for host 3 failed"
 fi
-host_run() {  # host_run I ROLES ARGS...: launch-host.sh in host I's namespace, in the background
-  local i=$1 roles=$2
-  shift 2
-  [[ $secure == 1 ]] && set -- "$@" --secure "$work/bundle-h$i"
-  ip netns exec "${hosts[$((i - 1))]}" "$SHOAL_SOURCE/deploy/hosts/launch-host.sh" --roles "$roles" \
-    --domain "$domain" --qos "$work/profile.xml" --bin "$SHOAL_BIN" --out "$work/h$i" "$@" \
-    >"$work/h$i.log" 2>&1 &
+
+# --- the swarm manifest: every host starts its share from this one file
+manifest=$work/swarm.yaml
+security_of() { [[ $secure == 1 ]] && echo ", security: bundle-h$1" || true; }  # relative to the manifest
+{
+  echo "domain: $domain"
+  echo "scenario: $scenario"
+  if [[ $mode == server ]]; then
+    echo "discovery: {mode: server, server: h1, port: 11811}"
+  else
+    echo "discovery: {mode: $mode}"
+  fi
+  echo "hosts:"
+  echo "  - {name: h1, address: ${subnet}1, roles: [world, observer]$(security_of 1)}"
+  echo "  - {name: h2, address: ${subnet}2, roles: [agents], agents: 1-7$(security_of 2)}"
+  echo "  - {name: h3, address: ${subnet}3, roles: [agents], agents: 8-13$(security_of 3)}"
+} >"$manifest"
+"$SHOAL_BIN/shoal-manifest" check "$manifest" >"$work/manifest-check.log" 2>&1 \
+  || { cat "$work/manifest-check.log" >&2; fail "shoal-manifest check refused the test's manifest"; }
+pass "manifest: $(cat "$work/manifest-check.log")"
+
+host_run() {  # host_run I ARGS...: host I's share of the manifest, in its namespace, in the background
+  local i=$1
+  shift
+  ip netns exec "${hosts[$((i - 1))]}" "$SHOAL_SOURCE/deploy/hosts/launch-host.sh" --manifest "$manifest" --host "h$i" \
+    --bin "$SHOAL_BIN" --out "$work/h$i" "$@" >"$work/h$i.log" 2>&1 &
   launcher_pids+=($!)
 }
 t0=$(date +%s.%N)
-if [[ $mode == server ]]; then
-  host_run 1 server,world,observer --scenario "$scenario" --server-address "${subnet}1:11811" --start-timeout 60
-else
-  host_run 1 world,observer --scenario "$scenario" --start-timeout 60
-fi
-host_run 2 agents --agents 1-7
-host_run 3 agents --agents 8-13
+host_run 1 --start-timeout 60
+host_run 2
+host_run 3
 
 rc_all=0
 for i in 1 2 3; do
@@ -145,6 +151,11 @@ launcher_pids=()
 t1=$(date +%s.%N)
 ((rc_all == 0)) || fail "a host's processes failed (logs in $work/h*/logs; KEEP_WORK=1 keeps them)"
 pass "all three hosts' processes exited 0 (launch wall $(echo "$t1 - $t0" | bc -l | cut -c1-5) s)"
+# Each host wrote the discovery profile of the manifest's mode; all the same, UDPv4 only.
+grep -q '<useBuiltinTransports>false</useBuiltinTransports>' "$work/h1/qos-manifest.xml" || fail "profile keeps the builtin transports"
+for i in 2 3; do
+  cmp -s "$work/h1/qos-manifest.xml" "$work/h$i/qos-manifest.xml" || fail "host $i wrote another discovery profile than host 1"
+done
 
 # The samples really crossed the virtual network (not /dev/shm, which the namespaces share): the
 # bridge ports of the agent hosts carried at least one datagram per agent and step.
