@@ -96,3 +96,18 @@ install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/security/make-credentials.sh
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/CITATION.cff
         DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 
+# systemd: the units (their ExecStart names the programs under the prefix the
+# install runs with, which cpack sets to /usr), the system user, the
+# environment file's template and the script that fills it from a manifest.
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/systemd/install-units.sh DESTINATION ${shoal_share}/deploy/systemd
+        COMPONENT runtime)
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/systemd/shoal.env DESTINATION ${shoal_share}/deploy/systemd COMPONENT runtime)
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/systemd/shoal.sysusers DESTINATION lib/sysusers.d RENAME shoal.conf
+        COMPONENT runtime)
+install(CODE "
+  foreach(unit shoal-agent@.service shoal-world.service shoal-observer.service)
+    set(SHOAL_BINDIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}\")
+    set(to \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/lib/systemd/system/\${unit}\")
+    message(STATUS \"Installing: \${to}\")
+    configure_file(\"${PROJECT_SOURCE_DIR}/deploy/systemd/\${unit}\" \"\${to}\" @ONLY)
+  endforeach()" COMPONENT runtime)

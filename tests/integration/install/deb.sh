@@ -33,6 +33,7 @@ grep -q '/usr/bin/' <<<"$dev_files" && shoal_fail "the dev package ships program
 grep -q 'usr/lib/.*cmake/shoal/shoalConfig.cmake$' <<<"$dev_files" || shoal_fail "shoal-dev has no shoalConfig.cmake"
 grep -q 'usr/include/shoal/agent/controller.hpp$' <<<"$dev_files" || shoal_fail "shoal-dev has no headers"
 grep -q 'usr/share/doc/shoal/LICENSE$' <<<"$runtime_files" || shoal_fail "shoal ships no LICENSE"
+grep -q 'usr/lib/systemd/system/shoal-agent@.service$' <<<"$runtime_files" || shoal_fail "shoal ships no systemd units"
 
 root=$dir/root
 dpkg-deb -x "$runtime_deb" "$root" && dpkg-deb -x "$dev_deb" "$root" || shoal_fail "dpkg-deb -x failed"
