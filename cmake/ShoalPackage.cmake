@@ -37,4 +37,7 @@ string(CONCAT CPACK_DEBIAN_DEV_DESCRIPTION
        "shoal's algorithm, world and observer libraries (static) and CMake package\n"
        "find_package(shoal) gives shoal::agent, shoal::world, shoal::observer and\n"
        "shoal::contract.")
+# cpack packages what the build made; it does not build "all" first (which
+# would also relink every test program): build, then package.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 include(CPack)
