@@ -6,8 +6,15 @@
 #   deploy/demo.sh [RUN_DIR] [launch-local.sh options...]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$root/deploy/install-deps.sh"
-"$root/deploy/build.sh"
+# Only what the demo runs: its packages, and the three programs (no tests,
+# benchmarks or rigs) in a build tree of their own. deploy/test.sh installs
+# and builds everything.
+"$root/deploy/install-deps.sh" --demo
+build=${SHOAL_BUILD_DIR:-$root/build-demo}
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSHOAL_BUILD_TESTS=OFF -DSHOAL_BUILD_BENCHMARKS=OFF \
+  -DSHOAL_RIGS= -DSHOAL_TOOLS= > /dev/null
+cmake --build "$build" -j"$(nproc)" --target shoal-world shoal-agent shoal-observer
+export SHOAL_BIN=$build/bin
 out=$root/runs/demo-$(date +%Y%m%d-%H%M%S)
 if [[ $# -gt 0 && $1 != -* ]]; then out=$1; shift; fi
 rc=0

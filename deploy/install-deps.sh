@@ -1,17 +1,31 @@
 #!/usr/bin/env bash
 # Installs the Debian packages shoal needs that are missing, and nothing else.
 # Does nothing (and needs no network) when everything is already installed.
+#   deploy/install-deps.sh          everything: build, tests, benchmarks, fuzzing, viz tests
+#   deploy/install-deps.sh --demo   only what deploy/demo.sh builds and runs
 set -euo pipefail
 
-packages=(
+# What building shoal-world, shoal-agent and shoal-observer and one
+# launch-local.sh run need.
+demo_packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libssl-dev
+  libfastrtps-dev libfastcdr-dev fastddsgen
+  procps jq
+)
+packages=(
+  "${demo_packages[@]}"
   libgtest-dev libgmock-dev libbenchmark-dev
-  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  openssl iproute2 procps python3 jq bc librsvg2-bin linux-perf
+  fastdds-tools
+  openssl iproute2 python3 bc librsvg2-bin linux-perf
   clang libclang-rt-14-dev
   chromium
 )
+case ${1:-} in
+  --demo) packages=("${demo_packages[@]}") ;;
+  "") ;;
+  *) echo "usage: install-deps.sh [--demo]" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
