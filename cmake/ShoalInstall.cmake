@@ -92,8 +92,9 @@ install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/security/make-credentials.sh
                  ${PROJECT_SOURCE_DIR}/deploy/security/bundle-for-host.sh
         DESTINATION ${shoal_share}/deploy/security COMPONENT runtime)
 
-# The licence and how to cite shoal and the paper it implements.
-install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/CITATION.cff
+# The licence, how to cite shoal and the paper it implements, and the install
+# guide (the systemd units' Documentation=).
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/CITATION.cff ${PROJECT_SOURCE_DIR}/docs/install.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 
 # systemd: the units (their ExecStart names the programs under the prefix the

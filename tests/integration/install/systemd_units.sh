@@ -20,6 +20,7 @@ for u in shoal-agent@.service shoal-world.service shoal-observer.service; do
   [[ -f $units/$u ]] || shoal_fail "no $u installed under $units"
 done
 [[ -f $prefix/lib/sysusers.d/shoal.conf ]] || shoal_fail "no sysusers.d/shoal.conf installed"
+[[ -f $prefix/share/doc/shoal/install.md ]] || shoal_fail "the units' Documentation= (share/doc/shoal/install.md) is not installed"
 env_template=$prefix/share/shoal/deploy/systemd/shoal.env
 [[ -f $env_template ]] || shoal_fail "no shoal.env template installed"
 
