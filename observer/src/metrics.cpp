@@ -64,6 +64,15 @@ Summary compute_summary(const RunRecord& run, const EnergyModel& energy) {
   for (std::size_t k = 0; k < run.states.size(); ++k) {
     const WorldState& st = run.states[k];
     for (const auto& e : st.events) {
+      if (e.kind == EventKind::AgentLost) s.agent_losses.push_back({e.robot_id, st.time_s, std::nullopt});
+      if (e.kind == EventKind::AgentRejoined) {
+        for (auto it = s.agent_losses.rbegin(); it != s.agent_losses.rend(); ++it) {
+          if (it->robot == e.robot_id && !it->rejoined_time_s) {
+            it->rejoined_time_s = st.time_s;
+            break;
+          }
+        }
+      }
       if (e.kind == EventKind::RobotCollision) ++s.robot_collisions;
       if (e.kind == EventKind::ObstacleCollision) ++s.obstacle_collisions;
       if (e.kind == EventKind::WallContact) ++s.wall_contacts;
@@ -118,6 +127,24 @@ std::string to_json(const Summary& s) {
   j["obstacle_collisions"] = s.obstacle_collisions;
   j["wall_contacts"] = s.wall_contacts;
   j["lost_members"] = s.lost_members;
+  if (!s.agent_losses.empty()) {
+    // A rejoined robot is not lost: agents_lost counts the spells with no rejoin.
+    nlohmann::ordered_json spells = nlohmann::ordered_json::array();
+    std::map<std::uint32_t, bool> lost_at_end;
+    for (const auto& l : s.agent_losses) {
+      spells.push_back({{"robot", l.robot},
+                        {"lost_time_s", l.lost_time_s},
+                        {"rejoined_time_s", l.rejoined_time_s ? nlohmann::ordered_json(*l.rejoined_time_s)
+                                                              : nlohmann::ordered_json()}});
+      lost_at_end[l.robot] = !l.rejoined_time_s;
+    }
+    std::vector<std::uint32_t> still;
+    for (const auto& [id, lost] : lost_at_end) {
+      if (lost) still.push_back(id);
+    }
+    j["agents_lost"] = still;
+    j["agent_losses"] = std::move(spells);
+  }
   j["min_separation_m"] = s.min_separation_m;
   j["min_clearance_m"] = s.min_clearance_m;
   nlohmann::ordered_json paths = nlohmann::ordered_json::object();

@@ -64,6 +64,8 @@ if(SHOAL_BUILD_DDS)
       dds/security_test.cpp
       ${PROJECT_SOURCE_DIR}/world/app/agent_inbox.cpp
       ${PROJECT_SOURCE_DIR}/world/app/agent_inbox_test.cpp
+      ${PROJECT_SOURCE_DIR}/world/app/silence_watch.cpp
+      ${PROJECT_SOURCE_DIR}/world/app/silence_watch_test.cpp
       ${PROJECT_SOURCE_DIR}/tests/rigs/audit/audit_rules_test.cpp
     LIBS shoal::dds_runtime shoal::contract_wire shoal::agent_wire_convert shoal::world_wire_convert
          shoal::observer_wire_convert shoal_audit_rules

@@ -10,6 +10,7 @@ shoal_warnings(shoal_world_wire_convert)
 add_executable(shoal-world
   main.cpp
   agent_inbox.cpp
+  silence_watch.cpp
   world_bus.cpp
   world_loop.cpp
   world_report.cpp)

@@ -1,5 +1,7 @@
 #include "world_loop.hpp"
 
+#include "silence_watch.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <optional>
@@ -68,8 +70,32 @@ bool start_barrier(world::World& world, AgentInbox& inbox, const LoopOptions& op
 constexpr Clock::duration kFirstResend = std::chrono::milliseconds(20);
 constexpr Clock::duration kMaxResend = std::chrono::milliseconds(500);
 
-void note_lost(std::vector<std::uint32_t>& lost, std::uint32_t id) {
-  if (std::find(lost.begin(), lost.end(), id) == lost.end()) lost.push_back(id);
+void note_lost(LoopResult& result, std::uint32_t id, std::int64_t step, double time_s) {
+  result.losses.push_back(AgentLoss{id, step, time_s, std::nullopt, std::nullopt});
+}
+
+void note_rejoined(LoopResult& result, std::uint32_t id, std::int64_t step, double time_s) {
+  for (auto it = result.losses.rbegin(); it != result.losses.rend(); ++it) {
+    if (it->robot == id && !it->rejoined_step) {
+      it->rejoined_step = step;
+      it->rejoined_time_s = time_s;
+      break;
+    }
+  }
+  ++result.rejoins;
+}
+
+/// The robots whose last loss has no rejoin, in the order they were first lost.
+std::vector<std::uint32_t> still_lost(const std::vector<AgentLoss>& losses) {
+  std::vector<std::uint32_t> ids;
+  for (const auto& l : losses) {
+    if (std::find(ids.begin(), ids.end(), l.robot) == ids.end()) ids.push_back(l.robot);
+  }
+  std::erase_if(ids, [&](std::uint32_t id) {
+    const auto last = std::find_if(losses.rbegin(), losses.rend(), [&](const AgentLoss& l) { return l.robot == id; });
+    return last->rejoined_step.has_value();
+  });
+  return ids;
 }
 
 void publish_step_views(world::World& world, WorldBus& bus) {
@@ -131,14 +157,14 @@ void lockstep(world::World& world, WorldBus& bus, AgentInbox& inbox, const LoopO
                        options.step_timeout_s);
           world.mark_lost(i, fmt::format("no command for step {} within {} s", k, options.step_timeout_s));
           inbox.release(i);
-          note_lost(result.lost_robots, id);
+          note_lost(result, id, k, world.time());
         }
         ++result.missing_commands;
       } else if (lost && commands[i]) {
         spdlog::info("step {}: agent {} answered again: rejoined", k, id);
         world.mark_rejoined(i);
         inbox.end_rejoin(i, true);
-        ++result.rejoins;
+        note_rejoined(result, id, k, world.time());
       } else if (!commands[i]) {
         ++result.missing_commands;
       } else if (inbox.rejoin_pending(i)) {
@@ -156,12 +182,13 @@ void realtime(world::World& world, WorldBus& bus, AgentInbox& inbox, const LoopO
   const std::size_t n = world.robot_count();
   const auto period = to_clock(world.scenario().dt / options.rate);
   const auto silence = to_clock(options.step_timeout_s);
-  std::vector<Clock::time_point> last_fresh(n, Clock::now());
+  SilenceWatch watch(n);
   auto tick = Clock::now();
   while (!world.finished() && !inbox.interrupted()) {
     const std::int64_t k = world.step();
     inbox.set_current_step(k);
     publish_step_views(world, bus);
+    watch.views_sent(k, Clock::now());
     tick += period;
     if (!inbox.sleep_until(tick)) break;
     const auto now = Clock::now();
@@ -170,12 +197,12 @@ void realtime(world::World& world, WorldBus& bus, AgentInbox& inbox, const LoopO
       const std::uint32_t id = world.robot_id(i);
       auto& c = commands[i];
       const bool fresh = c && c->step == k;
+      if (c) watch.answered(i, c->step);
       if (fresh) {
-        last_fresh[i] = now;
         if (world.is_lost(i)) {
           spdlog::info("step {}: agent {} answers again: rejoined", k, id);
           world.mark_rejoined(i);
-          ++result.rejoins;
+          note_rejoined(result, id, k, world.time());
         }
         inbox.end_rejoin(i, true);
       } else if (c) {
@@ -184,11 +211,11 @@ void realtime(world::World& world, WorldBus& bus, AgentInbox& inbox, const LoopO
       } else {
         ++result.missing_commands;
       }
-      if (!fresh && !world.is_lost(i) && now - last_fresh[i] > silence) {
+      if (!fresh && !world.is_lost(i) && watch.silent_for(i, now) > silence) {
         spdlog::warn("step {}: agent {} silent for {:.1f} s: declared lost", k, id, options.step_timeout_s);
         world.mark_lost(i, fmt::format("no fresh command for {} s", options.step_timeout_s));
         inbox.release(i);
-        note_lost(result.lost_robots, id);
+        note_lost(result, id, k, world.time());
       }
       if (world.is_lost(i)) c.reset();  // a lost robot stands still
     }
@@ -223,6 +250,7 @@ LoopResult run_world(world::World& world, WorldBus& bus, AgentInbox& inbox, cons
     result.run_wall_s = Seconds(Clock::now() - begin).count();
     result.reason = world.finished() ? world.finish_reason() : "interrupted";
   }
+  result.lost_robots = still_lost(result.losses);
   result.time_s = world.time();
   result.ignored = inbox.ignored();
   result.late_commands = result.ignored.late;

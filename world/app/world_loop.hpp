@@ -4,6 +4,7 @@
 // same trajectories; real time ticks on the wall clock.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,15 @@ struct LoopOptions {
   double step_timeout_s = 5.0;   ///< silence after which an agent is declared lost
 };
 
+/// One spell of a robot declared lost, and its rejoin if its agent answered again.
+struct AgentLoss {
+  std::uint32_t robot = 0;
+  std::int64_t lost_step = 0;
+  double lost_time_s = 0.0;                   ///< simulated time of lost_step
+  std::optional<std::int64_t> rejoined_step;  ///< none: still lost at the end
+  std::optional<double> rejoined_time_s;
+};
+
 struct LoopResult {
   bool started = false;
   std::string reason;            ///< escaped, t_max, interrupted, start_timeout
@@ -33,7 +43,8 @@ struct LoopResult {
   std::int64_t late_commands = 0;     ///< lock-step: arrived after their step was closed
   std::int64_t resent_views = 0;      ///< lock-step: views sent again because the answer was late
   IgnoredCommands ignored;            ///< commands refused before they reached the world
-  std::vector<std::uint32_t> lost_robots;  ///< declared lost at some step
+  std::vector<AgentLoss> losses;      ///< every declared loss, in order, with its rejoin
+  std::vector<std::uint32_t> lost_robots;  ///< still lost at the end (a rejoined robot is not)
   std::int64_t rejoins = 0;           ///< lost robots whose agent answered again
   double start_wait_s = 0.0;     ///< wall time of the start barrier
   double run_wall_s = 0.0;       ///< wall time from step 0 to the last state

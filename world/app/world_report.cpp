@@ -35,6 +35,17 @@ void write_world_report(const std::filesystem::path& dir, const LoopResult& r, c
                            {"foreign_writer", r.ignored.foreign_writer},
                            {"wrong_id", r.ignored.wrong_id}};
   j["lost_robots"] = r.lost_robots;
+  nlohmann::ordered_json losses = nlohmann::ordered_json::array();
+  for (const auto& l : r.losses) {
+    nlohmann::ordered_json e;
+    e["robot"] = l.robot;
+    e["lost_step"] = l.lost_step;
+    e["lost_time_s"] = l.lost_time_s;
+    e["rejoined_step"] = l.rejoined_step ? nlohmann::ordered_json(*l.rejoined_step) : nlohmann::ordered_json();
+    e["rejoined_time_s"] = l.rejoined_time_s ? nlohmann::ordered_json(*l.rejoined_time_s) : nlohmann::ordered_json();
+    losses.push_back(std::move(e));
+  }
+  j["losses"] = std::move(losses);
   j["rejoins"] = r.rejoins;
   j["all_acknowledged"] = c.all_acknowledged;
   std::filesystem::create_directories(dir);

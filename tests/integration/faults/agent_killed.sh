@@ -50,7 +50,15 @@ shoal_assert_no_leftovers "$domain"
 
 ((detect_ms >= 0 && detect_ms <= bound_ms)) || shoal_fail "detection took $detect_ms ms, bound $bound_ms ms"
 lost_step=$(grep -oP "step \K[0-9]+(?=: agent $victim (sent no command|silent for))" "$run/logs/world.log" | head -1)
+# No live agent is ever declared lost (silence counts only once an agent could answer).
+others=$(grep -oP "step [0-9]+: agent \K[0-9]+(?= (sent no command|silent for))" "$run/logs/world.log" | grep -vx "$victim")
+[[ -z $others ]] || shoal_fail "live agent(s) declared lost: $(echo $others)"
 [[ $(jq -c .lost_robots "$run/world.json") == "[$victim]" ]] || shoal_fail "world.json lost_robots is not [$victim]"
+jq -e --argjson v "$victim" '.losses | length == 1 and .[0].robot == $v and .[0].rejoined_step == null
+    and .[0].lost_step == '"$lost_step" "$run/world.json" > /dev/null \
+  || shoal_fail "world.json losses: $(jq -c .losses "$run/world.json")"
+jq -e --argjson v "$victim" '.agents_lost == [$v] and (.agent_losses | length) == 1' "$run/summary.json" > /dev/null \
+  || shoal_fail "summary's losses: $(jq -c '{agents_lost, agent_losses}' "$run/summary.json")"
 grep -q "agent_lost,$victim," "$run/events.csv" || shoal_fail "events.csv has no agent_lost for $victim"
 jq -e '.complete == true and .lost_members >= 1' "$run/summary.json" > /dev/null \
   || shoal_fail "summary does not count the lost robot: $(jq -c '{complete, lost_members}' "$run/summary.json")"

@@ -73,7 +73,14 @@ lost_step=$(grep -oP "step \K[0-9]+(?=: agent $victim (sent no command|silent fo
 rejoin_step=$(grep -oP "step \K[0-9]+(?=: $rejoined_re)" "$run/logs/world.log" | head -1)
 ((rejoin_step > lost_step)) || shoal_fail "rejoined at step $rejoin_step, lost at $lost_step"
 grep -q "agent_rejoined,$victim," "$run/events.csv" || shoal_fail "events.csv has no agent_rejoined for $victim"
-jq -e '.rejoins == 1' "$run/world.json" > /dev/null || shoal_fail "world.json: $(jq -c '{rejoins, lost_robots}' "$run/world.json")"
+# A rejoined robot is recorded as lost and rejoined, and is not counted lost.
+jq -e --argjson v "$victim" --argjson l "$lost_step" --argjson r "$rejoin_step" \
+    '.rejoins == 1 and .lost_robots == [] and (.losses | length) == 1 and .losses[0].robot == $v
+     and .losses[0].lost_step == $l and .losses[0].rejoined_step == $r and .losses[0].rejoined_time_s > .losses[0].lost_time_s' \
+    "$run/world.json" > /dev/null || shoal_fail "world.json: $(jq -c '{rejoins, lost_robots, losses}' "$run/world.json")"
+jq -e --argjson v "$victim" '.agents_lost == [] and (.agent_losses | length) == 1 and .agent_losses[0].robot == $v
+    and .agent_losses[0].rejoined_time_s > .agent_losses[0].lost_time_s' "$run/summary.json" > /dev/null \
+  || shoal_fail "summary's losses: $(jq -c '{agents_lost, agent_losses}' "$run/summary.json")"
 # Its first view told it where the robot stood: the pose the world holds.
 line=$(grep -oP 'first view: step [0-9]+, at \([-0-9.]+, [-0-9.]+\)' "$run/logs/agent-$victim.log" | head -1)
 [[ -n $line ]] || shoal_fail "the restarted agent logged no first view"

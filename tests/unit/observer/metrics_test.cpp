@@ -80,6 +80,34 @@ TEST(LostMembers, GivenAConnectedSwarm_WhenSummarised_ThenNoneIsLostEvenIfItWasA
   EXPECT_EQ(compute_summary(b.build()).lost_members, 0);
 }
 
+TEST(AgentLosses, GivenALossThatRejoinedAndOneThatDidNot_WhenSummarised_ThenBothSpellsAreKeptAndOnlyTheSecondIsLost) {
+  RunRecordBuilder b = RunRecordBuilder().robots({1, 2}).threat(0.0, 0.0);
+  pair_state(b, false).event(EventKind::AgentLost, 2);
+  pair_state(b, false).event(EventKind::AgentRejoined, 2);
+  pair_state(b, false).event(EventKind::AgentLost, 1);
+  pair_state(b, true);
+  const Summary s = compute_summary(b.build());
+  ASSERT_EQ(s.agent_losses.size(), 2U);
+  EXPECT_EQ(s.agent_losses[0].robot, 2U);
+  EXPECT_DOUBLE_EQ(s.agent_losses[0].lost_time_s, 0.0);
+  ASSERT_TRUE(s.agent_losses[0].rejoined_time_s.has_value());
+  EXPECT_DOUBLE_EQ(*s.agent_losses[0].rejoined_time_s, 0.1);
+  EXPECT_EQ(s.agent_losses[1].robot, 1U);
+  EXPECT_FALSE(s.agent_losses[1].rejoined_time_s.has_value());
+  const auto j = nlohmann::json::parse(to_json(s));
+  EXPECT_EQ(j["agents_lost"], nlohmann::json::array({1}));
+  EXPECT_EQ(j["agent_losses"].size(), 2U);
+  EXPECT_TRUE(j["agent_losses"][1]["rejoined_time_s"].is_null());
+}
+
+TEST(AgentLosses, GivenNoLoss_WhenWritten_ThenSummaryJsonHasNoLossKeys) {
+  RunRecordBuilder b = two_robots();
+  pair_state(b, true);
+  const auto j = nlohmann::json::parse(to_json(compute_summary(b.build())));
+  EXPECT_FALSE(j.contains("agent_losses"));
+  EXPECT_FALSE(j.contains("agents_lost"));
+}
+
 TEST(Separation, GivenPositionsOverSteps_WhenSummarised_ThenTheMinimumCentreDistanceOverAllStepsIsReported) {
   RunRecordBuilder b = RunRecordBuilder().robots({1, 2, 3}).threat(0.0, 0.0);
   b.state(false).robot(1, 50.0, 50.0).robot(2, 53.0, 50.0).robot(3, 50.0, 55.0);

@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "shoal/observer/run_record.hpp"
 
@@ -20,6 +21,13 @@ struct EnergyModel {
 };
 EnergyModel default_energy_model();
 
+/// A robot the world declared lost (agent_lost event), and when it rejoined.
+struct AgentLossSpell {
+  std::uint32_t robot = 0;
+  double lost_time_s = 0.0;
+  std::optional<double> rejoined_time_s;  ///< none: still lost at the end of the record
+};
+
 struct Summary {
   bool success = false;
   bool complete = true;              ///< false when the run was cut short
@@ -31,6 +39,7 @@ struct Summary {
   int obstacle_collisions = 0;
   int wall_contacts = 0;
   int lost_members = 0;
+  std::vector<AgentLossSpell> agent_losses;  ///< in summary.json only when the world declared a loss
   double min_separation_m = 0.0;     ///< smallest centre distance between two robots
   double min_clearance_m = 0.0;      ///< smallest robot-surface to obstacle-surface distance
   std::map<std::uint32_t, double> path_length_m;
