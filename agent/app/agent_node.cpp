@@ -12,6 +12,7 @@
 #include "shoal/agent/params_io.hpp"
 #include "shoal/agent_app/convert.hpp"
 #include "shoal/contract/topics.hpp"
+#include "shoal/contract/wire_limits.hpp"
 #include "shoal/dds/exit_codes.hpp"
 #include "shoal/dds/qos_profiles.hpp"
 
@@ -144,6 +145,15 @@ void AgentNode::answer_views(fdds::DataReader* reader) {
       continue;
     }
     if (last_answer_ && sample.step() < last_answer_->step()) continue;  // older than the one answered
+    if (sample.robot_id() != config_.id || sample.robots().size() > limits::kMaxViewRobots ||
+        sample.obstacles().size() > limits::kMaxViewObstacles || sample.threats().size() > limits::kMaxViewThreats) {
+      if (refused_views_++ < 10) {
+        spdlog::warn("view for robot {} at step {} ({} robots, {} obstacles, {} threats) refused: not this robot's "
+                     "or beyond the accepted sizes", sample.robot_id(), sample.step(), sample.robots().size(),
+                     sample.obstacles().size(), sample.threats().size());
+      }
+      continue;
+    }
     const SensorView view = from_wire(sample);
     if (views_++ == 0) {
       spdlog::info("first view: step {}, at ({:.3f}, {:.3f})", view.step, view.self.x, view.self.y);
@@ -157,7 +167,13 @@ void AgentNode::answer_views(fdds::DataReader* reader) {
     last_answer_ = answer;
     if (debug_writer_ && view.step % config_.debug_every == 0) {
       const agent::DebugSnapshot snapshot = controller_->debug();
-      if (snapshot.width > 0) {
+      const auto cells = static_cast<std::size_t>(snapshot.width) * static_cast<std::size_t>(snapshot.height);
+      if (cells > limits::kMaxMapCells && !frame_too_large_logged_) {
+        spdlog::warn("map of {} cells: larger than a debug frame may be ({}), not published", cells,
+                     limits::kMaxMapCells);
+        frame_too_large_logged_ = true;
+      }
+      if (snapshot.width > 0 && cells <= limits::kMaxMapCells) {
         wire::DebugFrame frame = to_wire(config_.id, view.step, snapshot);
         debug_writer_->write(&frame);
       }

@@ -10,7 +10,8 @@ shoal_warnings(shoal_observer_wire_convert)
 # shoal-observer: the observer library wired to DDS (composition root).
 add_executable(shoal-observer
   main.cpp
+  debug_frame_tally.cpp
   observer_node.cpp)
 target_link_libraries(shoal-observer PRIVATE shoal::observer_wire_convert shoal::observer shoal::contract
-                      shoal::contract_wire shoal::dds_runtime)
+                      shoal::contract_wire shoal::dds_runtime nlohmann_json::nlohmann_json)
 shoal_warnings(shoal-observer)

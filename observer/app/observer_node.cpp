@@ -1,6 +1,7 @@
 #include "observer_node.hpp"
 
 #include <chrono>
+#include <fstream>
 #include <functional>
 
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
@@ -11,6 +12,7 @@
 #include <shoal/wire/world_statePubSubTypes.h>
 #include <spdlog/spdlog.h>
 
+#include "debug_frame_check.hpp"
 #include "shoal/contract/topics.hpp"
 #include "shoal/dds/exit_codes.hpp"
 #include "shoal/dds/qos_profiles.hpp"
@@ -22,6 +24,7 @@ namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 constexpr auto kDebugGrace = std::chrono::seconds(5);
+constexpr std::int64_t kLoggedRefusals = 10;
 // How often to look for a stalled secure handshake before the run arrives.
 constexpr auto kStallCheck = std::chrono::milliseconds(500);
 
@@ -113,9 +116,10 @@ void ObserverNode::on_state_matched(int current_count) {
   changed_.notify_all();
 }
 
-void ObserverNode::on_debug_matched(int change) {
+void ObserverNode::on_debug_matched(std::uint32_t robot, int change) {
   std::lock_guard lock(mutex_);
   debug_writers_ += change;
+  if (change > 0) debug_matched_.push_back(robot);
   changed_.notify_all();
 }
 
@@ -123,11 +127,19 @@ void ObserverNode::start_recording(const RunInfo& info) {
   writer_.emplace(out_dir_, info);
   spdlog::info("recording {} ({} robots, method {}) into {}", info.scenario_name, info.robot_ids.size(),
                info.method.empty() ? "?" : info.method, out_dir_.string());
+  debug_tally_.emplace(info.robot_ids);
   for (std::uint32_t id : info.robot_ids) {
     auto* debug = participant_->topic<wire::DebugFramePubSubType>(topics::debug(id));
+    // Recorded under the id of the topic it came on, and only if the frame names that robot.
     feeds_.push_back(std::make_unique<Feed>(
-        take_all<wire::DebugFrame>([this](const wire::DebugFrame& w) { post(Landscape{w.robot_id(), from_wire(w)}); }),
-        [this](const fdds::SubscriptionMatchedStatus& s) { on_debug_matched(s.current_count_change); }));
+        take_all<wire::DebugFrame>([this, id](const wire::DebugFrame& w) {
+          if (auto why = refuse_debug_frame(w, id)) {
+            post(RefusedFrame{id, std::move(*why)});
+          } else {
+            post(Landscape{id, from_wire(w)});
+          }
+        }),
+        [this, id](const fdds::SubscriptionMatchedStatus& s) { on_debug_matched(id, s.current_count_change); }));
     participant_->create_reader(debug, dds::profiles::kRecordReader, feeds_.back().get());
   }
   for (const WorldState& s : early_states_) {
@@ -158,10 +170,19 @@ void ObserverNode::handle(Item& item) {
     spdlog::info("end marker: {} after {} steps ({} stale commands, {} robots lost)", end_->end.reason,
                  end_->end.steps, end_->stale_commands, end_->lost_robots.size());
   } else if (auto* landscape = std::get_if<Landscape>(&item)) {
+    if (debug_tally_) debug_tally_->recorded(landscape->first, landscape->second.step);
     if (!writer_) {
       early_landscapes_.push_back(std::move(*landscape));
     } else {
       writer_->add_landscape(landscape->first, std::move(landscape->second));
+    }
+  } else if (auto* refused = std::get_if<RefusedFrame>(&item)) {
+    ++refused_frames_;
+    if (debug_tally_) debug_tally_->refused(refused->topic_robot);
+    // A forging or flooding writer must not flood the log: the first few, then every 1000th.
+    if (refused_frames_ <= kLoggedRefusals || refused_frames_ % 1000 == 0) {
+      spdlog::warn("debug frame on robot {}'s topic refused: {} ({} refused so far)", refused->topic_robot,
+                   refused->why, refused_frames_);
     }
   }
 }
@@ -227,10 +248,38 @@ int ObserverNode::finish(const std::string& reason, bool complete, int exit_code
     spdlog::warn("no run was received: nothing written");
     return exit_code == dds::kExitOk ? dds::kExitFailure : exit_code;
   }
+  report_debug_frames();
   const observer::Summary summary = writer_->finish(reason, complete);
   spdlog::info("run recorded: {} steps, {} ({}), success {}", states_written_, reason,
                complete ? "complete" : "cut short", summary.success);
   return exit_code;
+}
+
+}  // namespace shoal::observer_app
+
+namespace shoal::observer_app {
+
+void ObserverNode::report_debug_frames() {
+  if (!debug_tally_) return;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto id : debug_matched_) debug_tally_->writer_matched(id);
+  }
+  const DebugFrameTally::Report r = debug_tally_->report(states_written_);
+  if (!r.any) return;  // no agent published debug frames
+  for (const auto& f : r.robots) {
+    if (!f.writer_matched && f.frames == 0) {
+      spdlog::warn("robot {}: no debug frame and no debug writer ever matched", f.robot);
+    } else if (f.missing > 0) {
+      spdlog::warn("robot {}: {} of {} debug frames recorded ({} missing)", f.robot, f.frames, *f.expected, f.missing);
+    }
+  }
+  spdlog::info("debug frames: {} missing over {} robots (every {} steps){}", r.missing, r.robots.size(),
+               r.period ? std::to_string(*r.period) : "?", refused_frames_ > 0 ? fmt::format(", {} refused", refused_frames_) : "");
+  const auto file = out_dir_ / "debug_frames.json";
+  std::ofstream out(file);
+  out << to_json(r);
+  if (!out) spdlog::error("cannot write {}", file.string());
 }
 
 }  // namespace shoal::observer_app

@@ -11,10 +11,12 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <utility>
 #include <variant>
 #include <vector>
 
+#include "debug_frame_tally.hpp"
 #include "shoal/dds/participant.hpp"
 #include "shoal/observer/run_writer.hpp"
 #include "shoal/observer_app/convert.hpp"
@@ -38,7 +40,12 @@ class ObserverNode {
 
  private:
   using Landscape = std::pair<std::uint32_t, observer::LandscapeFrame>;
-  using Item = std::variant<RunInfo, WorldState, EndMarker, Landscape>;
+  /// A debug frame refused on receipt: the robot of its topic and why.
+  struct RefusedFrame {
+    std::uint32_t topic_robot = 0;
+    std::string why;
+  };
+  using Item = std::variant<RunInfo, WorldState, EndMarker, Landscape, RefusedFrame>;
   class Feed;
 
   /// Creates the participant and the readers of the world's topics.
@@ -46,7 +53,9 @@ class ObserverNode {
   void rejoin_if_handshake_stalled();
   void post(Item item);
   void on_state_matched(int current_count);
-  void on_debug_matched(int change);
+  void on_debug_matched(std::uint32_t robot, int change);
+  /// debug_frames.json and a warning per robot whose frames are not all in.
+  void report_debug_frames();
   void handle(Item& item);
   void start_recording(const RunInfo& info);
   /// Waits (bounded) until the agents closed their debug writers, so their
@@ -61,6 +70,8 @@ class ObserverNode {
   std::vector<Landscape> early_landscapes_;
   std::optional<EndMarker> end_;
   std::int64_t states_written_ = 0;
+  std::optional<DebugFrameTally> debug_tally_;
+  std::int64_t refused_frames_ = 0;
 
   std::mutex mutex_;
   std::condition_variable changed_;
@@ -69,6 +80,7 @@ class ObserverNode {
   bool world_seen_ = false;
   bool world_gone_ = false;
   int debug_writers_ = 0;
+  std::vector<std::uint32_t> debug_matched_;  ///< robots whose debug writer was ever matched
 
   std::vector<std::unique_ptr<Feed>> feeds_;  ///< listeners: outlive the participant
   std::unique_ptr<dds::Participant> participant_;

@@ -23,6 +23,7 @@ shoal_shell_test(faults_signals faults/signals.sh LABELS faults TIMEOUT 600)
 shoal_shell_test(faults_packet_loss faults/packet_loss.sh LABELS faults TIMEOUT 900)
 shoal_shell_test(faults_late_start faults/late_start.sh LABELS faults TIMEOUT 300)
 shoal_shell_test(faults_hostile_commands faults/hostile_commands.sh LABELS faults TIMEOUT 600)
+shoal_shell_test(faults_forged_frames faults/forged_frames.sh LABELS faults TIMEOUT 300)
 
 if(TARGET shoal_fault_plan)
   add_executable(shoal_fault_agent_tests ${PROJECT_SOURCE_DIR}/tests/rigs/fault_agent/fault_plan_test.cpp)

@@ -66,9 +66,12 @@ if(SHOAL_BUILD_DDS)
       ${PROJECT_SOURCE_DIR}/world/app/agent_inbox_test.cpp
       ${PROJECT_SOURCE_DIR}/world/app/silence_watch.cpp
       ${PROJECT_SOURCE_DIR}/world/app/silence_watch_test.cpp
+      ${PROJECT_SOURCE_DIR}/observer/app/debug_frame_check_test.cpp
+      ${PROJECT_SOURCE_DIR}/observer/app/debug_frame_tally.cpp
+      ${PROJECT_SOURCE_DIR}/observer/app/debug_frame_tally_test.cpp
       ${PROJECT_SOURCE_DIR}/tests/rigs/audit/audit_rules_test.cpp
     LIBS shoal::dds_runtime shoal::contract_wire shoal::agent_wire_convert shoal::world_wire_convert
-         shoal::observer_wire_convert shoal_audit_rules
+         shoal::observer_wire_convert shoal_audit_rules nlohmann_json::nlohmann_json
     LABELS dds)
 endif()
 

@@ -5,6 +5,7 @@
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <shoal/wire/commandPubSubTypes.h>
+#include <shoal/wire/debug_framePubSubTypes.h>
 #include <shoal/wire/sensor_viewPubSubTypes.h>
 #include <spdlog/spdlog.h>
 
@@ -33,6 +34,31 @@ FaultNode::FaultNode(FaultConfig config, const dds::ParticipantOptions& particip
   auto* cmd = participant_->topic<wire::CommandPubSubType>(topics::command(config_.id));
   cmd_writer_ = participant_->create_writer(cmd, dds::profiles::kControlWriter);
   sensor_reader_ = participant_->create_reader(sensor, dds::profiles::kControlReader, this);
+  if (config_.forged_frames) {
+    auto* debug = participant_->topic<wire::DebugFramePubSubType>(topics::debug(config_.id));
+    debug_writer_ = participant_->create_writer(debug, dds::profiles::kRecordWriter);
+  }
+}
+
+void FaultNode::write_forged_frames(std::int64_t step) {
+  const agent::DebugSnapshot snapshot = controller_->debug();
+  if (snapshot.width > 0) {
+    wire::DebugFrame honest = agent_app::to_wire(config_.id, step, snapshot);
+    debug_writer_->write(&honest);
+  }
+  wire::DebugFrame forged;  // another robot's landscape, marker values
+  forged.robot_id(config_.other_robot);
+  forged.step(step);
+  forged.width(4);
+  forged.height(4);
+  forged.cell_size(1.0);
+  forged.activity(std::vector<double>(16, 777.0));
+  debug_writer_->write(&forged);
+  wire::DebugFrame huge = forged;  // its own id, a map far beyond any arena, 16 values
+  huge.robot_id(config_.id);
+  huge.width(65536);
+  huge.height(65536);
+  debug_writer_->write(&huge);
 }
 
 FaultNode::~FaultNode() {
@@ -70,6 +96,10 @@ int FaultNode::run() {
   state_changed_.wait(lock, [&] { return exit_code_.has_value(); });
   const int code = *exit_code_;
   lock.unlock();
+  if (debug_writer_ && debug_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0)) !=
+                           ReturnCode_t::RETCODE_OK) {
+    spdlog::warn("not every debug frame was acknowledged");
+  }
   std::lock_guard step_lock(step_mutex_);
   spdlog::info("fault agent {} done after {} views, {} answered with a fault (exit {})", config_.id, views_, faulty_,
                code);
@@ -107,6 +137,7 @@ void FaultNode::on_data_available(fdds::DataReader* reader) {
     }
     // The controller runs on every view, so its state is the honest agent's.
     const Command honest = controller_->step(view);
+    if (debug_writer_ && view.step % config_.forged_every == 0) write_forged_frames(view.step);
     const std::optional<Fault> fault = fault_at(view.step, config_.faults, config_.every, config_.from_step);
     if (fault) {
       ++faulty_;

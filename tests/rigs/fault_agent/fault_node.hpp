@@ -28,6 +28,10 @@ struct FaultConfig {
   std::int64_t every = 1;
   std::int64_t from_step = 0;
   bool impostor = false;
+  /// On every forged_every-th step: its honest debug frame, one naming other_robot
+  /// (activity 777) and one claiming a 65536 x 65536 map, all on its own debug topic.
+  bool forged_frames = false;
+  std::int64_t forged_every = 10;
   double start_timeout_s = 60.0;
 };
 
@@ -47,6 +51,7 @@ class FaultNode : public eprosima::fastdds::dds::DataReaderListener {
   void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
   void finish(int exit_code);
+  void write_forged_frames(std::int64_t step);
 
   FaultConfig config_;
   std::unique_ptr<agent::Controller> controller_;
@@ -67,6 +72,7 @@ class FaultNode : public eprosima::fastdds::dds::DataReaderListener {
   std::unique_ptr<dds::Participant> participant_;  ///< last: destroyed first
   eprosima::fastdds::dds::DataReader* sensor_reader_ = nullptr;
   eprosima::fastdds::dds::DataWriter* cmd_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* debug_writer_ = nullptr;
 };
 
 }  // namespace shoal::fault_agent

@@ -38,6 +38,12 @@ int run(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--other-robot", config.other_robot, "robot id named by other-robot-id (default: 1, or 2 for id 1)");
+  app.add_flag("--forged-frames", config.forged_frames,
+               "on every --forged-every-th step, beside its honest debug frame: one naming --other-robot and one "
+               "with an oversized map");
+  app.add_option("--forged-every", config.forged_every, "steps between two sets of --forged-frames")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   auto* impostor = app.add_flag("--impostor", config.impostor, "ignore the views: drive the robot at full speed");
   app.add_option("--start-timeout", config.start_timeout_s, "seconds to wait for the first view (exit 1)")
       ->check(CLI::PositiveNumber)
