@@ -128,7 +128,17 @@ agent_common=(--domain "$domain" --log-level "$log_level")
 # --transport udp is faster than Fast DDS's default SHM + UDP in lock-step (deploy/bench.sh,
 # issue 7); the default stays SHM + UDP, which tests/integration/security/shm_plaintext.sh needs.
 [[ -n $transport ]] && agent_common+=(--transport "$transport")
-[[ -n $secure ]] && agent_common+=(--secure "$secure")
+# --secure: each process gets a private directory (under a fresh 0700 directory,
+# removed at exit) with only the CA certificates, CRL, governance and its own
+# key, certificate and permissions (bundle-for-host.sh), never the CA keys or
+# another process's key.
+creds_root=""
+secure_for() {  # IDENTITY: sets secure_args
+  secure_args=()
+  [[ -n $secure ]] || return 0
+  "$here/security/bundle-for-host.sh" "$secure" "$creds_root/$1" "$1" > /dev/null || exit 2
+  secure_args=(--secure "$creds_root/$1")
+}
 printf '%s\n' "$effective_params" > "$out/params.yaml"
 
 declare -A name_of=()  # pid -> process name
@@ -181,11 +191,22 @@ forward_interrupt() {
 }
 trap 'forward_interrupt INT' INT
 trap 'forward_interrupt TERM' TERM
-trap shoal_on_exit EXIT
+launch_on_exit() {
+  local rc=$?
+  shoal_stop_tracked 5
+  [[ -n $creds_root ]] && rm -rf "$creds_root"
+  exit $rc
+}
+trap launch_on_exit EXIT
+if [[ -n $secure ]]; then
+  creds_root=$(mktemp -d "${TMPDIR:-/tmp}/shoal-credentials.XXXXXX") || exit 1
+fi
 
 shoal_log "run directory $out, DDS domain $domain, $(wc -w <<< "$ids") robots"
 next_participant
-start_proc observer "$out/logs/observer.log" "$SHOAL_BIN/shoal-observer" --out "$out" "${agent_common[@]}" "${pid_args[@]}"
+secure_for observer
+start_proc observer "$out/logs/observer.log" "$SHOAL_BIN/shoal-observer" --out "$out" "${agent_common[@]}" \
+  "${secure_args[@]}" "${pid_args[@]}"
 next_participant
 world_pid_args=("${pid_args[@]}")
 started_agents=0
@@ -204,11 +225,13 @@ for id in $ids; do
     mkdir -p "$out/views"
     extra+=(--record-views "$out/views/agent-$id.csv")
   fi
+  secure_for "agent_$id"
   start_proc "agent-$id" "$out/logs/agent-$id.log" \
     "$SHOAL_BIN/shoal-agent" --id "$id" --method "$method" "${params_args[@]}" "${extra[@]}" "${agent_common[@]}" \
-    "${pid_args[@]}"
+    "${secure_args[@]}" "${pid_args[@]}"
 done
-world_args=(--scenario "$scenario" --out "$out" "${agent_common[@]}" "${world_pid_args[@]}")
+secure_for world
+world_args=(--scenario "$scenario" --out "$out" "${agent_common[@]}" "${secure_args[@]}" "${world_pid_args[@]}")
 if ((realtime)); then
   world_args+=(--realtime)
   [[ -n $rate ]] && world_args+=(--rate "$rate")

@@ -3,6 +3,7 @@
 # directory OUT (give it to that host's launch-host.sh --secure OUT). It holds the public CA
 # certificates, the CRL, the signed governance and the listed identities (world, observer,
 # agent_<id>, or ranges like agent_1-7) -- never DIR/ca/ (the CA keys) nor other hosts' keys.
+# OUT must not exist or be empty: a bundle never keeps identities from an earlier one.
 set -euo pipefail
 die() { echo "bundle-for-host: $*" >&2; exit 2; }
 (($# >= 3)) || { sed -n '2,5p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
@@ -25,7 +26,12 @@ for id in "${identities[@]}"; do
   [[ -f $dir/$id/cert.pem && -f $dir/$id/key.pem && -f $dir/$id/permissions.p7s ]] || die "$dir/$id is incomplete"
 done
 
-mkdir -p "$out"
+if [[ -e $out && ! -d $out ]]; then
+  die "$out exists and is not a directory"
+elif [[ -d $out && -n $(ls -A "$out") ]]; then
+  die "$out is not empty: give a fresh directory (a bundle holds only the identities listed)"
+fi
+(umask 077 && mkdir -p "$out")
 cp "$dir/identity_ca.cert.pem" "$dir/permissions_ca.cert.pem" "$dir/governance.p7s" "$out/"
 [[ -f $dir/identity_ca.crl.pem ]] && cp "$dir/identity_ca.crl.pem" "$out/"
 for id in "${identities[@]}"; do

@@ -11,7 +11,8 @@ set(shoal_security_probe_tests
 set(shoal_security_runtime_tests
   secure_run           # 1: secure 13-agent run byte-identical to plain; cost
   no_local_plugin      # 3: plugin off: the real world refuses to match
-  shm_plaintext)       # 7: no plaintext sensor payload in /dev/shm
+  shm_plaintext        # 7: no plaintext sensor payload in /dev/shm
+  least_privilege)     # per-process credential directories; bundles into fresh directories
 foreach(t IN LISTS shoal_security_probe_tests)
   shoal_shell_test(security_${t} security/${t}.sh LABELS security TIMEOUT 180)
 endforeach()
