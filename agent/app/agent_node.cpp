@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <shoal/wire/commandPubSubTypes.h>
@@ -111,11 +112,23 @@ int AgentNode::run() {
   const int code = *exit_code_;
   lock.unlock();
 
+  std::int64_t frames_written = 0;
   {
     std::lock_guard step_lock(step_mutex_);
     if (recorder_) recorder_->flush();
+    frames_written = frames_written_;
   }
   // Without step_mutex_: a receive thread blocked on it could not process the acknowledgements.
+  if (debug_writer_) {
+    // wait_for_acknowledgments succeeds with no reader at all: an observer that
+    // never matched (a stalled secure handshake with it) would lose every frame silently.
+    fdds::PublicationMatchedStatus matched;
+    if (debug_writer_->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK &&
+        matched.total_count == 0 && frames_written > 0) {
+      spdlog::warn("no observer ever matched this robot's debug topic: its {} debug frame(s) were not recorded",
+                   frames_written);
+    }
+  }
   if (debug_writer_ && debug_writer_->wait_for_acknowledgments(
                            eprosima::fastrtps::Duration_t(static_cast<int32_t>(kAckWait.count()), 0)) !=
                            ReturnCode_t::RETCODE_OK) {
@@ -176,6 +189,7 @@ void AgentNode::answer_views(fdds::DataReader* reader) {
       if (snapshot.width > 0 && cells <= limits::kMaxMapCells) {
         wire::DebugFrame frame = to_wire(config_.id, view.step, snapshot);
         debug_writer_->write(&frame);
+        ++frames_written_;
       }
     }
   }

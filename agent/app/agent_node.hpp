@@ -70,7 +70,8 @@ class AgentNode : public eprosima::fastdds::dds::DataReaderListener {
   bool world_seen_ = false;
   std::optional<int> exit_code_;
   std::int64_t views_ = 0;
-  std::int64_t refused_views_ = 0;  ///< not for this robot or beyond the limits
+  std::int64_t refused_views_ = 0;
+  std::int64_t frames_written_ = 0;  ///< not for this robot or beyond the limits
   bool frame_too_large_logged_ = false;
   int rejoins_ = 0;  ///< rejoins because no authenticated world appeared (not stalls)
   /// The answer to the latest view. The world sends a view again when its
