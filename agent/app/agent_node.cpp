@@ -1,6 +1,7 @@
 #include "agent_node.hpp"
 
 #include <chrono>
+#include <thread>
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
@@ -119,12 +120,19 @@ int AgentNode::run() {
     frames_written = frames_written_;
   }
   // Without step_mutex_: a receive thread blocked on it could not process the acknowledgements.
-  if (debug_writer_) {
-    // wait_for_acknowledgments succeeds with no reader at all: an observer that
-    // never matched (a stalled secure handshake with it) would lose every frame silently.
+  if (debug_writer_ && frames_written > 0) {
+    // wait_for_acknowledgments succeeds at once with no reader at all. The
+    // observer creates its debug readers only once the run's RunInfo names
+    // the robots, and in a secure run matching them can take seconds: a short
+    // run's agents could leave before, taking their frames with them. So wait
+    // (bounded) for a reader first, and say so when none came.
     fdds::PublicationMatchedStatus matched;
-    if (debug_writer_->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK &&
-        matched.total_count == 0 && frames_written > 0) {
+    const auto give_up = std::chrono::steady_clock::now() + kAckWait;
+    while (debug_writer_->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK &&
+           matched.total_count == 0 && std::chrono::steady_clock::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    if (matched.total_count == 0) {
       spdlog::warn("no observer ever matched this robot's debug topic: its {} debug frame(s) were not recorded",
                    frames_written);
     }
