@@ -15,7 +15,8 @@
 # deploy/hosts/make-profile.sh (server mode: UDPv4 only), and gives every
 # process an explicit --participant-id (observer 0, world 1, agents 2..), as
 # automatic ids stop near 100 participants per host. Agents start in waves of
-# --wave (default 32) with --wave-pause seconds (default 1) between waves.
+# --wave (default 32, 4 with --secure) with --wave-pause seconds (default 1) between waves.
+# --secure without --start-timeout: the world waits 30 s + 3 s per robot.
 # --transport udp: measured faster than Fast DDS's default SHM + UDP (bench.sh).
 #
 # Exit code: 0 when every process exited 0, 130 when interrupted, 2 on bad
@@ -30,7 +31,7 @@ die_usage() { echo "launch-local: $*" >&2; usage >&2; exit 2; }
 
 scenario="" out="" method="shoal" params="" realtime=0 rate="" domain="" debug=0 record_views=0
 qos="" transport="" secure="" start_timeout="" step_timeout="" log_level="info" omit=()
-discovery_server=auto wave=32 wave_pause=1
+discovery_server=auto wave="" wave_pause=1
 while (($#)); do
   case $1 in
     -h|--help) usage; exit 0 ;;
@@ -64,7 +65,7 @@ done
 [[ -z $params || -f $params ]] || die_usage "params file $params does not exist"
 [[ -z $rate || $realtime == 1 ]] || die_usage "--rate needs --realtime"
 [[ -z $secure || -d $secure ]] || die_usage "credentials directory $secure does not exist"
-[[ $wave =~ ^[1-9][0-9]*$ ]] || die_usage "--wave must be a positive integer"
+[[ -z $wave || $wave =~ ^[1-9][0-9]*$ ]] || die_usage "--wave must be a positive integer"
 [[ $wave_pause =~ ^[0-9]+([.][0-9]+)?$ ]] || die_usage "--wave-pause must be a number of seconds"
 for b in shoal-world shoal-agent shoal-observer; do
   [[ -x $SHOAL_BIN/$b ]] || die_usage "$SHOAL_BIN/$b not found (build first, or give --bin)"
@@ -73,6 +74,19 @@ done
 ids=$("$SHOAL_BIN/shoal-world" --scenario "$scenario" --list-robots --log-level error) \
   || die_usage "the world refused the scenario $scenario"
 [[ -n $ids ]] || die_usage "scenario $scenario has no robots"
+# Secure start-up: every pair of participants runs a handshake, and on a loaded
+# machine they pile up (at load 20-40, 1 of 5 secure starts of 13 agents timed
+# out after 30 s, agents re-joining again and again). Unless told otherwise, a
+# secure launch starts agents in waves of 4 and gives the world 30 s + 3 s per
+# robot to see them all.
+n_robots=$(wc -w <<< "$ids")
+if [[ -z $wave ]]; then
+  wave=32
+  [[ -n $secure ]] && wave=4
+fi
+if [[ -n $secure && -z $start_timeout ]]; then
+  start_timeout=$((30 + 3 * n_robots))
+fi
 # Pre-flight: the parameters are checked too before anything is started or
 # written (the world's check above prints the scenario's file:line: field: reason).
 params_args=()
