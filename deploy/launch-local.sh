@@ -15,7 +15,8 @@
 # deploy/hosts/make-profile.sh (server mode: UDPv4 only), and gives every
 # process an explicit --participant-id (observer 0, world 1, agents 2..), as
 # automatic ids stop near 100 participants per host. Agents start in waves of
-# --wave (default 32) with --wave-pause seconds (default 1) between waves.
+# --wave (default 32, 4 with --secure) with --wave-pause seconds (default 1) between waves.
+# --secure without --start-timeout: the world waits 30 s + 3 s per robot.
 # --transport udp: measured faster than Fast DDS's default SHM + UDP (bench.sh).
 #
 # Exit code: 0 when every process exited 0, 130 when interrupted, 2 on bad
@@ -30,7 +31,7 @@ die_usage() { echo "launch-local: $*" >&2; usage >&2; exit 2; }
 
 scenario="" out="" method="shoal" params="" realtime=0 rate="" domain="" debug=0 record_views=0
 qos="" transport="" secure="" start_timeout="" step_timeout="" log_level="info" omit=()
-discovery_server=auto wave=32 wave_pause=1
+discovery_server=auto wave="" wave_pause=1
 while (($#)); do
   case $1 in
     -h|--help) usage; exit 0 ;;
@@ -64,7 +65,7 @@ done
 [[ -z $params || -f $params ]] || die_usage "params file $params does not exist"
 [[ -z $rate || $realtime == 1 ]] || die_usage "--rate needs --realtime"
 [[ -z $secure || -d $secure ]] || die_usage "credentials directory $secure does not exist"
-[[ $wave =~ ^[1-9][0-9]*$ ]] || die_usage "--wave must be a positive integer"
+[[ -z $wave || $wave =~ ^[1-9][0-9]*$ ]] || die_usage "--wave must be a positive integer"
 [[ $wave_pause =~ ^[0-9]+([.][0-9]+)?$ ]] || die_usage "--wave-pause must be a number of seconds"
 for b in shoal-world shoal-agent shoal-observer; do
   [[ -x $SHOAL_BIN/$b ]] || die_usage "$SHOAL_BIN/$b not found (build first, or give --bin)"
@@ -73,6 +74,19 @@ done
 ids=$("$SHOAL_BIN/shoal-world" --scenario "$scenario" --list-robots --log-level error) \
   || die_usage "the world refused the scenario $scenario"
 [[ -n $ids ]] || die_usage "scenario $scenario has no robots"
+# Secure start-up: every pair of participants runs a handshake, and on a loaded
+# machine they pile up (at load 20-40, 1 of 5 secure starts of 13 agents timed
+# out after 30 s, agents re-joining again and again). Unless told otherwise, a
+# secure launch starts agents in waves of 4 and gives the world 30 s + 3 s per
+# robot to see them all.
+n_robots=$(wc -w <<< "$ids")
+if [[ -z $wave ]]; then
+  wave=32
+  [[ -n $secure ]] && wave=4
+fi
+if [[ -n $secure && -z $start_timeout ]]; then
+  start_timeout=$((30 + 3 * n_robots))
+fi
 # Pre-flight: the parameters are checked too before anything is started or
 # written (the world's check above prints the scenario's file:line: field: reason).
 params_args=()
@@ -128,7 +142,17 @@ agent_common=(--domain "$domain" --log-level "$log_level")
 # --transport udp is faster than Fast DDS's default SHM + UDP in lock-step (measured by
 # deploy/bench.sh); the default stays SHM + UDP, which tests/integration/security/shm_plaintext.sh needs.
 [[ -n $transport ]] && agent_common+=(--transport "$transport")
-[[ -n $secure ]] && agent_common+=(--secure "$secure")
+# --secure: each process gets a private directory (under a fresh 0700 directory,
+# removed at exit) with only the CA certificates, CRL, governance and its own
+# key, certificate and permissions (bundle-for-host.sh), never the CA keys or
+# another process's key.
+creds_root=""
+secure_for() {  # IDENTITY: sets secure_args
+  secure_args=()
+  [[ -n $secure ]] || return 0
+  "$here/security/bundle-for-host.sh" "$secure" "$creds_root/$1" "$1" > /dev/null || exit 2
+  secure_args=(--secure "$creds_root/$1")
+}
 printf '%s\n' "$effective_params" > "$out/params.yaml"
 
 declare -A name_of=()  # pid -> process name
@@ -181,12 +205,23 @@ forward_interrupt() {
 }
 trap 'forward_interrupt INT' INT
 trap 'forward_interrupt TERM' TERM
-trap shoal_on_exit EXIT
+launch_on_exit() {
+  local rc=$?
+  shoal_stop_tracked 5
+  [[ -n $creds_root ]] && rm -rf "$creds_root"
+  exit $rc
+}
+trap launch_on_exit EXIT
+if [[ -n $secure ]]; then
+  creds_root=$(mktemp -d "${TMPDIR:-/tmp}/shoal-credentials.XXXXXX") || exit 1
+fi
 
 shoal_log "run directory $out, DDS domain $domain, $(wc -w <<< "$ids") robots"
 shoal_log "programs in $SHOAL_BIN"
 next_participant
-start_proc observer "$out/logs/observer.log" "$SHOAL_BIN/shoal-observer" --out "$out" "${agent_common[@]}" "${pid_args[@]}"
+secure_for observer
+start_proc observer "$out/logs/observer.log" "$SHOAL_BIN/shoal-observer" --out "$out" "${agent_common[@]}" \
+  "${secure_args[@]}" "${pid_args[@]}"
 next_participant
 world_pid_args=("${pid_args[@]}")
 started_agents=0
@@ -205,11 +240,13 @@ for id in $ids; do
     mkdir -p "$out/views"
     extra+=(--record-views "$out/views/agent-$id.csv")
   fi
+  secure_for "agent_$id"
   start_proc "agent-$id" "$out/logs/agent-$id.log" \
     "$SHOAL_BIN/shoal-agent" --id "$id" --method "$method" "${params_args[@]}" "${extra[@]}" "${agent_common[@]}" \
-    "${pid_args[@]}"
+    "${secure_args[@]}" "${pid_args[@]}"
 done
-world_args=(--scenario "$scenario" --out "$out" "${agent_common[@]}" "${world_pid_args[@]}")
+secure_for world
+world_args=(--scenario "$scenario" --out "$out" "${agent_common[@]}" "${secure_args[@]}" "${world_pid_args[@]}")
 if ((realtime)); then
   world_args+=(--realtime)
   [[ -n $rate ]] && world_args+=(--rate "$rate")

@@ -1,7 +1,9 @@
 #include "agent_node.hpp"
 
 #include <chrono>
+#include <thread>
 
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <shoal/wire/commandPubSubTypes.h>
@@ -12,6 +14,7 @@
 #include "shoal/agent/params_io.hpp"
 #include "shoal/agent_app/convert.hpp"
 #include "shoal/contract/topics.hpp"
+#include "shoal/contract/wire_limits.hpp"
 #include "shoal/dds/exit_codes.hpp"
 #include "shoal/dds/qos_profiles.hpp"
 
@@ -93,11 +96,30 @@ int AgentNode::run() {
   }
   const int code = session_.wait_until_over();
 
+  std::int64_t frames_written = 0;
   {
     std::lock_guard step_lock(step_mutex_);
     if (recorder_) recorder_->flush();
+    frames_written = frames_written_;
   }
   // Without step_mutex_: a receive thread blocked on it could not process the acknowledgements.
+  if (debug_writer_ && frames_written > 0) {
+    // wait_for_acknowledgments succeeds at once with no reader at all. The
+    // observer creates its debug readers only once the run's RunInfo names
+    // the robots, and in a secure run matching them can take seconds: a short
+    // run's agents could leave before, taking their frames with them. So wait
+    // (bounded) for a reader first, and say so when none came.
+    fdds::PublicationMatchedStatus matched;
+    const auto give_up = std::chrono::steady_clock::now() + kAckWait;
+    while (debug_writer_->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK &&
+           matched.total_count == 0 && std::chrono::steady_clock::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    if (matched.total_count == 0) {
+      spdlog::warn("no observer ever matched this robot's debug topic: its {} debug frame(s) were not recorded",
+                   frames_written);
+    }
+  }
   if (debug_writer_ && debug_writer_->wait_for_acknowledgments(
                            eprosima::fastrtps::Duration_t(static_cast<int32_t>(kAckWait.count()), 0)) !=
                            ReturnCode_t::RETCODE_OK) {
@@ -127,6 +149,15 @@ void AgentNode::answer_views(fdds::DataReader* reader) {
       continue;
     }
     if (last_answer_ && sample.step() < last_answer_->step()) continue;  // older than the one answered
+    if (sample.robot_id() != config_.id || sample.robots().size() > limits::kMaxViewRobots ||
+        sample.obstacles().size() > limits::kMaxViewObstacles || sample.threats().size() > limits::kMaxViewThreats) {
+      if (refused_views_++ < 10) {
+        spdlog::warn("view for robot {} at step {} ({} robots, {} obstacles, {} threats) refused: not this robot's "
+                     "or beyond the accepted sizes", sample.robot_id(), sample.step(), sample.robots().size(),
+                     sample.obstacles().size(), sample.threats().size());
+      }
+      continue;
+    }
     const SensorView view = from_wire(sample);
     ++views_;
     if (session_.view_arrived()) {
@@ -138,9 +169,16 @@ void AgentNode::answer_views(fdds::DataReader* reader) {
     last_answer_ = answer;
     if (debug_writer_ && view.step % config_.debug_every == 0) {
       const agent::DebugSnapshot snapshot = controller_->debug();
-      if (snapshot.width > 0) {
+      const auto cells = static_cast<std::size_t>(snapshot.width) * static_cast<std::size_t>(snapshot.height);
+      if (cells > limits::kMaxMapCells && !frame_too_large_logged_) {
+        spdlog::warn("map of {} cells: larger than a debug frame may be ({}), not published", cells,
+                     limits::kMaxMapCells);
+        frame_too_large_logged_ = true;
+      }
+      if (snapshot.width > 0 && cells <= limits::kMaxMapCells) {
         wire::DebugFrame frame = to_wire(config_.id, view.step, snapshot);
         debug_writer_->write(&frame);
+        ++frames_written_;
       }
     }
   }
