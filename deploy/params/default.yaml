@@ -1,5 +1,5 @@
 # shoal agent parameters: the defaults built into shoal-agent and shoal-sim.
-# Every key is optional; see README "Parameters" for units, ranges and why
+# Every key is optional; see docs/algorithm.md "Parameters" for units, ranges and why
 # each value the paper leaves open was chosen.
 binn:
   A: 15            # passive decay rate (paper)
@@ -24,6 +24,7 @@ forces:
   safe_ground_wall_margin: 8        # rules.escape_to_safe_ground: safe ground this far from walls [m] (shoal)
   safe_ground_reach_fraction: 0.9   # rules.escape_to_safe_ground: share of the farthest reachable distance (shoal)
   safe_ground_settle_iterations: 200  # rules.escape_to_safe_ground: first integration of the arena map (shoal)
+  escape_repulsion_weight: 0.5      # rules.escape_keeps_distance: weight of an Escape robot's repulsion (shoal)
 adaptive:
   stride: 0.1      # U per control step (open)
   initial_alpha_A: 0.5     # (paper)
@@ -45,5 +46,8 @@ rules:             # shoal's rules: every one is false in the paper's method (de
   skip_obstacle_cells: true      # an obstacle neuron is never a command neuron
   inhibited_fallback: true       # eq. (14) with no candidate takes the least inhibited neighbour
   inhibition_without_bodies: false  # sum [x_l]- of eq. (25) from obstacles and walls alone, not robot bodies
-  escape_to_safe_ground: false   # the Escape robot climbs towards safe ground (+E) instead of descending the threats' activity
+  escape_to_safe_ground: true    # the Escape robot climbs towards safe ground (+E) instead of descending the threats' activity
   escape_distance_grows: false   # d_s grows with the robots the Escape robot has seen
+  flee_flight_origin: true       # an Escape robot keeps its escape distance from where it joined the escape
+  escape_keeps_distance: true    # an Escape robot keeps R_d from other Escape robots
+  newest_escape_leads: true      # an Escape robot hands over to one it sees turned Escape after it did

@@ -23,3 +23,6 @@ rules:
   inhibition_without_bodies: false
   escape_to_safe_ground: false
   escape_distance_grows: false
+  flee_flight_origin: false
+  escape_keeps_distance: false
+  newest_escape_leads: false

@@ -37,7 +37,10 @@ std::vector<std::string> split_list(const std::string& s) {
 
 std::string library_methods() {
   std::string out;
-  for (const auto m : agent::all_methods()) out += (out.empty() ? "" : ",") + std::string(agent::to_string(m));
+  for (const auto m : agent::all_methods()) {
+    if (!out.empty()) out += ',';
+    out += agent::to_string(m);
+  }
   return out;
 }
 

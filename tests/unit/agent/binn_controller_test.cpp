@@ -102,6 +102,9 @@ TEST_F(BinnControllerTest, GivenAFollowRobotSeeingTwoEscapeRobots_WhenStepped_Th
 
 class HandOff : public BinnControllerTest {
  protected:
+  // the hand-off the robot sees happen; rules.newest_escape_leads, which also
+  // hands over when it did not, has tests of its own (shoal_rules_test.cpp)
+  HandOff() { params_.rules.newest_escape_leads = false; }
   /// Robot 1 escapes from a threat at step 0 and has left it behind by step 1,
   /// where it sees robot 2 in `first_mode`.
   BinnController escaped_robot(Mode first_mode) {
@@ -455,6 +458,7 @@ TEST_F(FollowRepulsion, GivenACrowd_WhenTheNearestIsABodyOrASource_ThenOnlyAsASo
 }
 
 TEST_F(BinnControllerTest, GivenAnEscapeRobotBeyondTheSafeDistance_WhenStepped_ThenFRTIsZeroAndItStops) {
+  params_.rules.escape_to_safe_ground = false;  // eq. (16)'s d_s gate (safe ground stops it by its own rule)
   params_.forces.safe_distance = 5.0;
   BinnController c = make();
   // step 0: the threat 3 m away, inside d_s

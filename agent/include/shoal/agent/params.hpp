@@ -1,6 +1,6 @@
 #pragma once
 // Every parameter of the algorithm, the paper's and the ones it leaves open,
-// with documented defaults (README, "Parameters"). Loaded once, validated once;
+// with documented defaults (docs/algorithm.md, "Parameters"). Loaded once, validated once;
 // no per-step state lives here.
 
 #include <string>

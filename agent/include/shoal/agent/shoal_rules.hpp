@@ -52,7 +52,7 @@ struct ShoalRules {
   /// the escape distance from every threat it remembers and away from the
   /// arena walls, as +E on its arena map) instead of descending the threats'
   /// activity alone, whose lowest values lie at walls and in corners.
-  bool escape_to_safe_ground = false;
+  bool escape_to_safe_ground = true;
   /// The Escape robot's escape distance grows with the swarm it has seen
   /// (forces.safe_distance + escape_distance_per_robot per robot beyond the
   /// first): a longer swarm needs its head further away.
@@ -63,20 +63,20 @@ struct ShoalRules {
   /// escape distance from that place too. A follower that turns Escape on a
   /// new threat never sensed the first one; the place its flight began is
   /// what its own senses tell it of where that danger was.
-  bool flee_flight_origin = false;
+  bool flee_flight_origin = true;
   /// An Escape robot keeps its distance from other Escape robots within R_d
   /// as a Follow robot does from its neighbours (eq. 15, weighted
   /// escape_repulsion_weight), instead of F_RT alone: several Escape robots
   /// fleeing to the same ground would otherwise run into each other.
   /// (From every neighbour, its followers held a leader of 40 robots in place.)
-  bool escape_keeps_distance = false;
+  bool escape_keeps_distance = true;
   /// The hand-off of Sec. III-A when the old Escape robot did not see the
   /// switch: an Escape robot that sees an Escape robot which turned Escape
   /// after it did (as far as its own sightings tell: the first view that
   /// showed it in Escape mode) turns Follow; two that turned at the same step
   /// leave the lead to the lower marker id. Without it two Escape robots
   /// that never saw each other switch both lead, and the swarm splits.
-  bool newest_escape_leads = false;
+  bool newest_escape_leads = true;
 
   /// Every rule off: the paper's method as written.
   static ShoalRules none();
