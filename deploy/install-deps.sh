@@ -11,6 +11,7 @@ packages=(
   openssl iproute2 procps python3 jq bc librsvg2-bin linux-perf
   clang libclang-rt-14-dev
   chromium
+  nodejs
 )
 
 missing=()
@@ -19,6 +20,11 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+
+# npm ships inside some nodejs builds (e.g. NodeSource's), as its own package in Debian's.
+if ! command -v npm >/dev/null 2>&1 && ! printf '%s\n' "${missing[@]}" | grep -qx nodejs; then
+  missing+=(npm)
+fi
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"

@@ -8,6 +8,10 @@ add_library(shoal_observer
   src/trajectory_svg.cpp
   src/replay_html.cpp
   src/run_reader.cpp
+  src/cdr_writer.cpp
+  src/mcap_writer.cpp
+  src/shoal_msgs.cpp
+  src/run_mcap.cpp
 )
 add_library(shoal::observer ALIAS shoal_observer)
 target_include_directories(shoal_observer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

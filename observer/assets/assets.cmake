@@ -26,3 +26,27 @@ add_library(shoal::observer_assets ALIAS shoal_observer_assets)
 target_include_directories(shoal_observer_assets PUBLIC ${_shoal_assets_out})
 target_compile_features(shoal_observer_assets PUBLIC cxx_std_20)
 set_target_properties(shoal_observer_assets PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The shoal_msgs ROS 2 interface definitions (ros2/shoal_msgs/msg), joined and
+# embedded: <shoal/observer/generated/shoal_msgs.hpp> gives
+# shoal::observer::assets::shoal_msgs(), the MCAP recordings' ros2msg schemas.
+set(_shoal_msg_dir ${PROJECT_SOURCE_DIR}/ros2/shoal_msgs/msg)
+file(GLOB _shoal_msg_files CONFIGURE_DEPENDS ${_shoal_msg_dir}/*.msg)
+set(_shoal_msgs_txt ${_shoal_assets_out}/shoal_msgs.txt)
+set(_shoal_msgs_hpp ${_shoal_assets_out}/shoal/observer/generated/shoal_msgs.hpp)
+set(_shoal_msgs_cpp ${_shoal_assets_out}/shoal_msgs.cpp)
+add_custom_command(
+  OUTPUT ${_shoal_msgs_hpp} ${_shoal_msgs_cpp}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${_shoal_assets_out}/shoal/observer/generated
+  COMMAND ${CMAKE_COMMAND} -DMSG_DIR=${_shoal_msg_dir} -DOUTPUT=${_shoal_msgs_txt}
+          -P ${_shoal_assets_dir}/concat_msgs.cmake
+  COMMAND ${CMAKE_COMMAND}
+          -DINPUT=${_shoal_msgs_txt}
+          -DOUTPUT_HPP=${_shoal_msgs_hpp}
+          -DOUTPUT_CPP=${_shoal_msgs_cpp}
+          -DNAME=shoal_msgs
+          -P ${_shoal_assets_dir}/embed_file.cmake
+  DEPENDS ${_shoal_msg_files} ${_shoal_assets_dir}/concat_msgs.cmake ${_shoal_assets_dir}/embed_file.cmake
+  COMMENT "Embedding the shoal_msgs interface definitions"
+  VERBATIM)
+target_sources(shoal_observer_assets PRIVATE ${_shoal_msgs_cpp} ${_shoal_msgs_hpp})

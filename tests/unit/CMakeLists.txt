@@ -47,6 +47,8 @@ shoal_unit_test(shoal_observer_tests
     observer/markup_escape_test.cpp
     observer/metrics_test.cpp
     observer/run_writer_test.cpp
+    observer/shoal_msgs_test.cpp
+    observer/mcap_writer_test.cpp
   LIBS shoal::observer nlohmann_json::nlohmann_json)
 
 shoal_unit_test(shoal_sim_runner_tests
@@ -62,6 +64,7 @@ if(SHOAL_BUILD_DDS)
     SOURCES
       dds/wire_roundtrip_test.cpp
       dds/security_test.cpp
+      dds/shoal_msgs_cdr_test.cpp
       ${PROJECT_SOURCE_DIR}/world/app/agent_inbox.cpp
       ${PROJECT_SOURCE_DIR}/world/app/agent_inbox_test.cpp
       ${PROJECT_SOURCE_DIR}/tests/rigs/audit/audit_rules_test.cpp

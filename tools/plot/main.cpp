@@ -1,4 +1,4 @@
-// shoal-plot RUN_DIR [--at t1,t2,...] [--out FILE.svg] [--replay FILE.html] [--png]
+// shoal-plot RUN_DIR [--at t1,t2,...] [--out FILE.svg] [--replay FILE.html] [--png] [--mcap]
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -10,7 +10,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"Re-render a run directory's pictures: the trajectory figure (SVG, optional PNG) and replay.html.\n"
-               "With no --out/--replay/--png it writes RUN_DIR/trajectory.svg and RUN_DIR/replay.html."};
+               "With no --out/--replay/--png/--mcap it writes RUN_DIR/trajectory.svg and RUN_DIR/replay.html."};
   shoal::plot::PlotRequest request;
   std::string run_dir;
   std::string at;
@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
                  "after each new threat, end and evenly between (5 panels)");
   app.add_option("--out", svg_out, "Write the trajectory figure to this SVG file");
   app.add_option("--replay", replay_out, "Write the self-contained replay to this HTML file");
+  app.add_flag("--mcap", request.mcap,
+               "Write RUN_DIR/run.mcap: the run's messages (CDR, shoal_msgs schemas) and a Foxglove scene");
   app.add_flag("--png", request.png, "Also write a PNG beside the SVG (needs rsvg-convert, Debian librsvg2-bin)");
   app.add_option("--panels-per-row", request.panels_per_row, "Snapshot panels per row")
       ->check(CLI::Range(1, 26));

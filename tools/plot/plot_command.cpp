@@ -14,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include "shoal/observer/replay_html.hpp"
+#include "shoal/observer/run_mcap.hpp"
 #include "shoal/observer/run_reader.hpp"
 #include "shoal/observer/trajectory_svg.hpp"
 
@@ -116,7 +117,7 @@ int run_plot(const PlotRequest& request) {
     }
   }
 
-  const bool explicit_outputs = request.svg_out || request.replay_out || request.png;
+  const bool explicit_outputs = request.svg_out || request.replay_out || request.png || request.mcap;
   std::optional<fs::path> svg_path = request.svg_out;
   std::optional<fs::path> replay_path = request.replay_out;
   if (!explicit_outputs) {
@@ -140,6 +141,16 @@ int run_plot(const PlotRequest& request) {
     }
   }
   if (replay_path) ok = write_file(*replay_path, observer::replay_html(run)) && ok;
+  if (request.mcap) {
+    const fs::path mcap_path = request.run_dir / "run.mcap";
+    try {
+      const auto counts = observer::write_run_mcap(run, mcap_path);
+      spdlog::info("wrote {} ({} messages on {} channels)", mcap_path.string(), counts.messages, counts.channels);
+    } catch (const std::exception& e) {
+      spdlog::error("cannot write {}: {}", mcap_path.string(), e.what());
+      ok = false;
+    }
+  }
   return ok ? 0 : 1;
 }
 

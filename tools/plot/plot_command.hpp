@@ -15,6 +15,7 @@ struct PlotRequest {
   std::optional<std::filesystem::path> svg_out;   ///< --out
   std::optional<std::filesystem::path> replay_out;///< --replay
   bool png = false;                               ///< --png (beside the SVG)
+  bool mcap = false;                              ///< --mcap: RUN_DIR/run.mcap
   int panels_per_row = 3;
   std::string title;
 };
@@ -24,7 +25,7 @@ struct PlotRequest {
 std::vector<double> parse_times(const std::string& list);
 
 /// Reads the run and writes the requested pictures; with no --out/--replay it
-/// writes RUN_DIR/trajectory.svg and RUN_DIR/replay.html.
+/// writes RUN_DIR/trajectory.svg and RUN_DIR/replay.html; --mcap writes RUN_DIR/run.mcap.
 /// @return process exit code: 0 done, 2 unreadable run directory, 1 an output could not be written
 int run_plot(const PlotRequest& request);
 

@@ -1,0 +1,3 @@
+# A threat within sensing range [m].
+float64 x
+float64 y
