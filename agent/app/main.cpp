@@ -34,7 +34,7 @@ int run(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--method", method_name, std::string("controller: ") + std::string(agent::method_names()))
       ->capture_default_str();
-  app.add_flag("--debug", debug, "publish the landscape on shoal/agent/<id>/debug");
+  app.add_flag("--debug", debug, "publish the landscape on rt/shoal/agent_<id>/debug");
   app.add_option("--debug-every", debug_every, "steps between two debug frames")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -12,7 +12,7 @@
     best-effort; at N = 128 SHM aborted processes (boost mutex timeouts).
     Socket buffers 4 MiB (the largest net.core.rmem_max/wmem_max allows
     here; the default ones dropped replies at N = 256).
-  control: shoal/agent/<id>/sensor and shoal/agent/<id>/cmd. Best-effort,
+  control: rt/shoal/agent_<id>/sensor and rt/shoal/agent_<id>/cmd. Best-effort,
     volatile, keep-last 1: in lock-step at most one sample is ever
     outstanding, and a lost one is repaired by shoal's own protocol (the world
     sends a view again every 2x the last loss-free step, 20-500 ms, c06b5a0; a
@@ -21,8 +21,8 @@
     view or command matters. Measured (bench.sh, UDP, N = 13 / 32): about
     1040 / 300 steps/s against 815 / 250 with reliable. Before c06b5a0,
     best-effort stalled under 10 % datagram loss (the resend waits doubled).
-  record: shoal/world/state, shoal/world/run, shoal/world/end and
-    shoal/agent/<id>/debug, read by the observer. Reliable, transient-local,
+  record: rt/shoal/world/state, rt/shoal/world/run, rt/shoal/world/end and
+    rt/shoal/agent_<id>/debug, read by the observer. Reliable, transient-local,
     keep-all with no sample limit, so a late or restarted observer still gets
     the whole run while the writer lives.
   record samples are allocated at their real size (DYNAMIC_REUSABLE): the

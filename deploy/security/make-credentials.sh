@@ -93,10 +93,10 @@ fi
 # ---- topic grants: the only place that says who may read and write what ----------------------
 # Exact names only: the plugin matches with fnmatch(), whose '*' also matches '/', and a prefix
 # pattern like agent_1* would also grant agent_10.
-sensor() { echo "shoal/agent/$1/sensor"; }
-cmd() { echo "shoal/agent/$1/cmd"; }
-debug() { echo "shoal/agent/$1/debug"; }
-readonly WORLD_TOPICS=(shoal/world/state shoal/world/run shoal/world/end)
+sensor() { echo "rt/shoal/agent_$1/sensor"; }
+cmd() { echo "rt/shoal/agent_$1/cmd"; }
+debug() { echo "rt/shoal/agent_$1/debug"; }
+readonly WORLD_TOPICS=(rt/shoal/world/state rt/shoal/world/run rt/shoal/world/end)
 
 # grants NAME -> lines "publish TOPIC" / "subscribe TOPIC"
 grants() {

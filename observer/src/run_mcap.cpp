@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "shoal/contract/topics.hpp"
 #include "shoal/observer/mcap_writer.hpp"
 #include "shoal/observer/shoal_msgs.hpp"
 
@@ -174,8 +175,8 @@ McapCounts write_run_mcap(const RunRecord& run, const std::filesystem::path& pat
     ++counts.messages;
   };
 
-  const auto run_channel = cdr_channel("RunInfo", "/shoal/world/run");
-  const auto state_channel = cdr_channel("WorldState", "/shoal/world/state");
+  const auto run_channel = cdr_channel("RunInfo", topics::kRosRunInfo);
+  const auto state_channel = cdr_channel("WorldState", topics::kRosWorldState);
   const auto scene_schema = mcap.add_schema("foxglove.SceneUpdate", "jsonschema", kSceneUpdateSchema);
   const auto scene_channel = mcap.add_channel(scene_schema, "/shoal/scene", "json");
   counts.channels = 3;
@@ -193,9 +194,10 @@ McapCounts write_run_mcap(const RunRecord& run, const std::filesystem::path& pat
                                               shoal_msgs::ros2msg_schema("DebugFrame"));
     const auto grid_schema = mcap.add_schema("foxglove.Grid", "jsonschema", kGridSchema);
     for (const auto& [id, frames] : run.landscapes) {
-      const std::string agent = "/shoal/agent_" + std::to_string(id);
-      const auto debug_channel = mcap.add_channel(debug_schema, agent + "/debug", "cdr");
-      const auto grid_channel = mcap.add_channel(grid_schema, agent + "/landscape", "json");
+      const std::string debug_topic = topics::ros_debug(id);
+      const auto debug_channel = mcap.add_channel(debug_schema, debug_topic, "cdr");
+      const std::string grid_topic = debug_topic.substr(0, debug_topic.rfind('/')) + "/landscape";
+      const auto grid_channel = mcap.add_channel(grid_schema, grid_topic, "json");
       counts.channels += 2;
       for (const auto& f : frames) landscapes_by_step[f.step].push_back({debug_channel, grid_channel, id, &f});
     }

@@ -65,6 +65,7 @@ if(SHOAL_BUILD_DDS)
       dds/wire_roundtrip_test.cpp
       dds/security_test.cpp
       dds/shoal_msgs_cdr_test.cpp
+      dds/ros2_names_test.cpp
       ${PROJECT_SOURCE_DIR}/world/app/agent_inbox.cpp
       ${PROJECT_SOURCE_DIR}/world/app/agent_inbox_test.cpp
       ${PROJECT_SOURCE_DIR}/tests/rigs/audit/audit_rules_test.cpp

@@ -1,4 +1,4 @@
-# Topic shoal/world/end (world -> observer, once after the last step).
+# Topic rt/shoal/world/end (world -> observer, once after the last step).
 int64 steps
 float64 time_s
 string reason

@@ -1,4 +1,4 @@
-# Topic shoal/world/run (world -> observer, once before step 0): the scenario as run.
+# Topic rt/shoal/world/run (world -> observer, once before step 0): the scenario as run.
 string scenario_name
 string scenario_text
 uint64 seed

@@ -1,4 +1,4 @@
-# Topic shoal/world/state (world -> observer): the ground truth of one step.
+# Topic rt/shoal/world/state (world -> observer): the ground truth of one step.
 int64 step
 float64 time_s
 RobotState[] robots

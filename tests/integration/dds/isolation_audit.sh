@@ -44,8 +44,8 @@ agents=$(jq '[.participants[] | select(.name | startswith("shoal-agent-"))] | le
 for id in $(seq 1 13); do
   jq -e --arg n "shoal-agent-$id" --arg id "$id" '
     [.participants[] | select(.name == $n)] | length == 1 and
-    (.[0].readers | sort) == ["shoal/agent/\($id)/sensor"] and
-    (.[0].writers | sort) == (["shoal/agent/\($id)/cmd", "shoal/agent/\($id)/debug"] | sort)' \
+    (.[0].readers | sort) == ["rt/shoal/agent_\($id)/sensor"] and
+    (.[0].writers | sort) == (["rt/shoal/agent_\($id)/cmd", "rt/shoal/agent_\($id)/debug"] | sort)' \
     "$dir/audit.json" > /dev/null || shoal_fail "agent $id: endpoints differ from its own three"
 done
 

@@ -25,7 +25,7 @@ sign_real() {  # sign_real IN OUT [extra smime options]: sign with the real Perm
 broken() {
   local name=$1 pattern=$2
   shift 2
-  probe "$WORK/$name.json" --secure "$creds" --identity agent_1 --name "diag-$name" --read shoal/agent/1/sensor \
+  probe "$WORK/$name.json" --secure "$creds" --identity agent_1 --name "diag-$name" --read rt/shoal/agent_1/sensor \
     --duration 0.2 "$@"
   expect "$WORK/$name.json" '.participant.created == false' "$name: Fast DDS refuses the participant"
   expect "$WORK/$name.json" ".participant.diagnosis | any(.cause | test(\"$pattern\"))" "$name: diagnosis says '$pattern'"
@@ -33,7 +33,7 @@ broken() {
 }
 
 # --- control
-probe "$WORK/good.json" --secure "$creds" --identity agent_1 --name diag-good --read shoal/agent/1/sensor --duration 0.2
+probe "$WORK/good.json" --secure "$creds" --identity agent_1 --name diag-good --read rt/shoal/agent_1/sensor --duration 0.2
 expect "$WORK/good.json" '.participant.created and .readers[0].created' "control: agent 1's credentials work"
 probe "$WORK/good-diagnosis.json" --secure "$creds" --identity agent_1 --diagnose-only
 expect "$WORK/good-diagnosis.json" '.diagnosis == []' "control: the diagnosis finds nothing wrong in good credentials"

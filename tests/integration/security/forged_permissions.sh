@@ -24,7 +24,7 @@ sign() {  # sign SIGNER_CERT SIGNER_KEY IN OUT
 # The forged grant: agent 1's permissions, re-addressed to agent 2's subject.
 sed -e 's#<subject_name>CN=agent_1,O=shoal</subject_name>#<subject_name>CN=agent_2,O=shoal</subject_name>#' \
     -e 's#<grant name="agent_1">#<grant name="agent_2">#' "$creds/agent_1/permissions.xml" >"$forge/forged.xml"
-grep -q 'CN=agent_2,O=shoal' "$forge/forged.xml" && grep -q 'shoal/agent/1/sensor' "$forge/forged.xml" ||
+grep -q 'CN=agent_2,O=shoal' "$forge/forged.xml" && grep -q 'rt/shoal/agent_1/sensor' "$forge/forged.xml" ||
   fail "could not write the forged permissions"
 
 # (a) signed with agent 2's own identity key; trusted locally through the Identity CA
@@ -48,12 +48,12 @@ attacker() {  # attacker NAME ARGS...: agent 2's identity with the given documen
   local name=$1
   shift
   probe_bg "$WORK/$name.json" --secure "$creds" --identity agent_2 --name "$name" \
-    --read shoal/agent/1/sensor --write shoal/agent/1/cmd --payload "$attack" --marker "$view" --duration 6 \
+    --read rt/shoal/agent_1/sensor --write rt/shoal/agent_1/cmd --payload "$attack" --marker "$view" --duration 6 \
     --stop-when received --retry-after 2 "$@"
 }
 
 probe_bg "$WORK/world.json" --secure "$creds" --identity world --name shoal-world \
-  --write shoal/agent/1/sensor --read shoal/agent/1/cmd --payload "$view" --marker "$attack" --duration 10
+  --write rt/shoal/agent_1/sensor --read rt/shoal/agent_1/cmd --payload "$view" --marker "$attack" --duration 10
 world_pid=$PROBE_PID
 attacker own-key --permissions "$forge/own.p7s" --governance "$forge/own-governance.p7s" \
   --permissions-ca "$creds/identity_ca.cert.pem"
@@ -65,7 +65,7 @@ attacker rogue-ca --permissions "$forge/rogue.p7s" --governance "$forge/rogue-go
   --permissions-ca "$forge/rogue.pem"
 rogue_pid=$PROBE_PID
 probe "$WORK/control.json" --secure "$creds" --identity agent_2 --name control \
-  --permissions "$forge/real.p7s" --read shoal/agent/1/sensor --write shoal/agent/1/cmd \
+  --permissions "$forge/real.p7s" --read rt/shoal/agent_1/sensor --write rt/shoal/agent_1/cmd \
   --payload control --marker "$view" --duration 6 --stop-when received --linger 1 --retry-after 3
 for pid in "$own_pid" "$own2_pid" "$rogue_pid" "$world_pid"; do wait_probe "$pid"; done
 
@@ -112,10 +112,10 @@ sign "$single/agent_2/cert.pem" "$single/agent_2/key.pem" "$forge/forged.xml" "$
 cp "$single/ca.pem" "$single/identity_ca.cert.pem"
 cp "$single/ca.pem" "$single/permissions_ca.cert.pem"
 probe_bg "$WORK/single-world.json" --secure "$single" --identity world --name shoal-world \
-  --write shoal/agent/1/sensor --read shoal/agent/1/cmd --payload "$view" --marker "$attack" --duration 7
+  --write rt/shoal/agent_1/sensor --read rt/shoal/agent_1/cmd --payload "$view" --marker "$attack" --duration 7
 world_pid=$PROBE_PID
 probe "$WORK/single-attacker.json" --secure "$single" --identity agent_2 --name self-signed \
-  --read shoal/agent/1/sensor --payload "$attack" --marker "$view" --duration 5 --stop-when received --retry-after 3
+  --read rt/shoal/agent_1/sensor --payload "$attack" --marker "$view" --duration 5 --stop-when received --retry-after 3
 wait_probe "$world_pid"
 if jq -e '.readers[0].marker_samples > 0' "$WORK/single-attacker.json" >/dev/null; then
   echo "note [$TEST_NAME]: with ONE CA, agent 2's self-signed permissions were accepted and it read agent 1's views:"

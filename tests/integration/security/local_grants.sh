@@ -19,38 +19,38 @@ try() {
 }
 
 # --- the attack of the issue
-try agent_2 "$WORK/attack.json" --read shoal/agent/1/sensor --write shoal/agent/1/cmd
-expect "$WORK/attack.json" '.readers[0].created == false' "agent_2 cannot create a reader on shoal/agent/1/sensor"
-expect "$WORK/attack.json" '.writers[0].created == false' "agent_2 cannot create a writer on shoal/agent/1/cmd"
+try agent_2 "$WORK/attack.json" --read rt/shoal/agent_1/sensor --write rt/shoal/agent_1/cmd
+expect "$WORK/attack.json" '.readers[0].created == false' "agent_2 cannot create a reader on rt/shoal/agent_1/sensor"
+expect "$WORK/attack.json" '.writers[0].created == false' "agent_2 cannot create a writer on rt/shoal/agent_1/cmd"
 
 # --- control: agent_2 creates its own endpoints with the same participant set-up
-try agent_2 "$WORK/own.json" --read shoal/agent/2/sensor --write shoal/agent/2/cmd --write shoal/agent/2/debug
+try agent_2 "$WORK/own.json" --read rt/shoal/agent_2/sensor --write rt/shoal/agent_2/cmd --write rt/shoal/agent_2/debug
 expect "$WORK/own.json" '[.readers[], .writers[]] | length == 3 and all(.created)' \
   "control: agent_2 creates its own sensor reader, cmd writer and debug writer"
 
 # --- agent 1: nothing beyond its three grants, in particular nothing of agent 10/11 or the world
 try agent_1 "$WORK/agent1.json" \
-  --read shoal/agent/1/sensor --write shoal/agent/1/cmd --write shoal/agent/1/debug \
-  --read shoal/agent/10/sensor --read shoal/agent/11/sensor --write shoal/agent/10/cmd \
-  --write shoal/agent/1/sensor --read shoal/agent/1/cmd --read shoal/agent/1/debug \
-  --read shoal/agent/1/sensor/x --read shoal/agent/1 --read 'shoal/agent/*/sensor' \
-  --read shoal/world/state --read shoal/world/run --read shoal/world/end --write shoal/world/state
+  --read rt/shoal/agent_1/sensor --write rt/shoal/agent_1/cmd --write rt/shoal/agent_1/debug \
+  --read rt/shoal/agent_10/sensor --read rt/shoal/agent_11/sensor --write rt/shoal/agent_10/cmd \
+  --write rt/shoal/agent_1/sensor --read rt/shoal/agent_1/cmd --read rt/shoal/agent_1/debug \
+  --read rt/shoal/agent_1/sensor/x --read rt/shoal/agent_1 --read 'rt/shoal/agent_*/sensor' \
+  --read rt/shoal/world/state --read rt/shoal/world/run --read rt/shoal/world/end --write rt/shoal/world/state
 expect "$WORK/agent1.json" '[.readers[0], .writers[0], .writers[1]] | all(.created)' \
   "agent_1 creates its own sensor reader, cmd writer and debug writer"
 expect "$WORK/agent1.json" '[.readers[1:][], .writers[2:][]] | length == 13 and all(.created | not)' \
   "agent_1 is refused agent 10/11 topics, the wrong direction on its own, sub-topics, wildcards and world topics"
 
 # --- agent 10 (the fnmatch prefix case seen from the other side)
-try agent_10 "$WORK/agent10.json" --read shoal/agent/10/sensor --read shoal/agent/1/sensor --write shoal/agent/1/cmd
+try agent_10 "$WORK/agent10.json" --read rt/shoal/agent_10/sensor --read rt/shoal/agent_1/sensor --write rt/shoal/agent_1/cmd
 expect "$WORK/agent10.json" '.readers[0].created and (.readers[1].created | not) and (.writers[0].created | not)' \
   "agent_10 reads its own sensor but nothing of agent 1"
 
 # --- world: publishes views and world topics, reads commands; never the reverse, never debug
 try world "$WORK/world.json" \
-  --write shoal/agent/1/sensor --write shoal/agent/12/sensor --read shoal/agent/1/cmd --read shoal/agent/12/cmd \
-  --write shoal/world/state --write shoal/world/run --write shoal/world/end \
-  --read shoal/agent/1/sensor --write shoal/agent/1/cmd --read shoal/agent/1/debug --read shoal/agent/13/cmd \
-  --read shoal/world/state
+  --write rt/shoal/agent_1/sensor --write rt/shoal/agent_12/sensor --read rt/shoal/agent_1/cmd --read rt/shoal/agent_12/cmd \
+  --write rt/shoal/world/state --write rt/shoal/world/run --write rt/shoal/world/end \
+  --read rt/shoal/agent_1/sensor --write rt/shoal/agent_1/cmd --read rt/shoal/agent_1/debug --read rt/shoal/agent_13/cmd \
+  --read rt/shoal/world/state
 expect "$WORK/world.json" '[.writers[0,1,2,3,4], .readers[0,1]] | all(.created)' \
   "world creates sensor writers, world-topic writers and cmd readers for agents 1..12"
 expect "$WORK/world.json" '[.readers[2,3,4,5], .writers[5]] | all(.created | not)' \
@@ -58,9 +58,9 @@ expect "$WORK/world.json" '[.readers[2,3,4,5], .writers[5]] | all(.created | not
 
 # --- observer: read-only on its topics
 try observer "$WORK/observer.json" \
-  --read shoal/world/state --read shoal/world/run --read shoal/world/end --read shoal/agent/1/debug \
-  --read shoal/agent/12/debug --write shoal/world/state --write shoal/agent/1/debug \
-  --read shoal/agent/1/sensor --read shoal/agent/1/cmd
+  --read rt/shoal/world/state --read rt/shoal/world/run --read rt/shoal/world/end --read rt/shoal/agent_1/debug \
+  --read rt/shoal/agent_12/debug --write rt/shoal/world/state --write rt/shoal/agent_1/debug \
+  --read rt/shoal/agent_1/sensor --read rt/shoal/agent_1/cmd
 expect "$WORK/observer.json" '[.readers[0,1,2,3,4]] | all(.created)' \
   "observer reads state, run, end and every agent's debug"
 expect "$WORK/observer.json" '[.writers[0,1], .readers[5,6]] | all(.created | not)' \

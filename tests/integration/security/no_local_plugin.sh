@@ -21,11 +21,11 @@ launch plain "$scenario"
 # secure participant: without a bound they slowed the secure start past its timeout on a loaded
 # machine); the last one stays until the end of the run.
 probe_bg "$WORK/attacker.json" --secure "$creds" --identity agent_2 --no-access-control --name shoal-agent-2 \
-  --read shoal/agent/1/sensor --write shoal/agent/1/cmd --payload "$attack" --marker "" --duration 600 \
+  --read rt/shoal/agent_1/sensor --write rt/shoal/agent_1/cmd --payload "$attack" --marker "" --duration 600 \
   --write-period 5 --stop-when received --retry-after 2 --max-participants 4
 attacker_pid=$PROBE_PID
 probe_bg "$WORK/control.json" --secure "$creds" --identity agent_1 --name control-agent-1 \
-  --read shoal/agent/1/sensor --marker "" --duration 600 --stop-when received --retry-after 3 --linger 600
+  --read rt/shoal/agent_1/sensor --marker "" --duration 600 --stop-when received --retry-after 3 --linger 600
 control_pid=$PROBE_PID
 sleep 0.5
 # The start barrier of a secure run is 5-6 s on an idle 2-core machine; allow for a loaded one.
@@ -42,9 +42,9 @@ expect "$WORK/attacker.json" '.attempts >= 2 and .attempts <= 4' \
 expect "$WORK/attacker.json" '.readers[0].created and .writers[0].created' \
   "attacker: reader on agent 1's sensor and writer on agent 1's cmd created locally"
 expect "$WORK/attacker.json" '.readers[0].matched_max == 0 and .readers[0].samples_received == 0' \
-  "attacker received nothing on shoal/agent/1/sensor"
+  "attacker received nothing on rt/shoal/agent_1/sensor"
 expect "$WORK/attacker.json" '.writers[0].samples_written > 0 and .writers[0].matched_max == 0' \
-  "attacker wrote commands on shoal/agent/1/cmd and the world never matched it"
+  "attacker wrote commands on rt/shoal/agent_1/cmd and the world never matched it"
 expect "$WORK/secure/summary.json" '.complete == true' "attacked secure run complete"
 cmp "$WORK/plain/trajectories.csv" "$WORK/secure/trajectories.csv" ||
   fail "the attacked secure run's trajectories differ from the plain run's: something was injected"

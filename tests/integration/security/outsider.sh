@@ -16,14 +16,14 @@ attack=$(unique_marker ATTACK)
 
 # --- secure phase
 probe_bg "$WORK/world.json" --secure "$creds" --identity world --name shoal-world \
-  --write shoal/agent/1/sensor --read shoal/agent/1/cmd --payload "$view" --marker "$attack" --duration 8
+  --write rt/shoal/agent_1/sensor --read rt/shoal/agent_1/cmd --payload "$view" --marker "$attack" --duration 8
 world_pid=$PROBE_PID
 probe_bg "$WORK/agent1.json" --secure "$creds" --identity agent_1 --name shoal-agent-1 \
-  --read shoal/agent/1/sensor --write shoal/agent/1/cmd --payload legit --marker "$view" \
+  --read rt/shoal/agent_1/sensor --write rt/shoal/agent_1/cmd --payload legit --marker "$view" \
   --duration 6 --stop-when received --linger 1 --retry-after 3
 agent_pid=$PROBE_PID
 probe "$WORK/outsider.json" --name outsider \
-  --read shoal/agent/1/sensor --write shoal/agent/1/cmd --payload "$attack" --marker "$view" --duration 5 \
+  --read rt/shoal/agent_1/sensor --write rt/shoal/agent_1/cmd --payload "$attack" --marker "$view" --duration 5 \
   --stop-when received --retry-after 2
 wait_probe "$agent_pid"
 wait_probe "$world_pid"
@@ -34,9 +34,9 @@ expect "$WORK/outsider.json" '.participant.created and .participant.secure == fa
 expect "$WORK/outsider.json" '.attempts >= 2' "outsider tried again with fresh participants (a stuck handshake is no excuse)"
 expect "$WORK/outsider.json" '.readers[0].created and .writers[0].created' "outsider created its reader and writer locally"
 expect "$WORK/outsider.json" '.readers[0].matched_max == 0 and .readers[0].samples_received == 0' \
-  "outsider's reader on shoal/agent/1/sensor matched nothing and received nothing"
+  "outsider's reader on rt/shoal/agent_1/sensor matched nothing and received nothing"
 expect "$WORK/outsider.json" '.writers[0].matched_max == 0 and .writers[0].samples_written > 0' \
-  "outsider wrote commands, and no reader matched its writer on shoal/agent/1/cmd"
+  "outsider wrote commands, and no reader matched its writer on rt/shoal/agent_1/cmd"
 expect "$WORK/outsider.json" '.discovery.remote_writer_topics == [] and .discovery.remote_reader_topics == []' \
   "outsider discovered no topic at all (discovery is encrypted)"
 expect "$WORK/world.json" '.readers[0].marker_samples == 0' "the world received none of the outsider's commands"
@@ -44,13 +44,13 @@ expect "$WORK/world.json" '.discovery.unauthorized >= 1' "the world refused the 
 
 # --- plain control: the same outsider against a world without DDS-Security
 probe_bg "$WORK/plain-world.json" --name shoal-world \
-  --write shoal/agent/1/sensor --read shoal/agent/1/cmd --payload "$view" --marker "$attack" --duration 6
+  --write rt/shoal/agent_1/sensor --read rt/shoal/agent_1/cmd --payload "$view" --marker "$attack" --duration 6
 world_pid=$PROBE_PID
 probe "$WORK/plain-outsider.json" --name outsider \
-  --read shoal/agent/1/sensor --write shoal/agent/1/cmd --payload "$attack" --marker "$view" \
+  --read rt/shoal/agent_1/sensor --write rt/shoal/agent_1/cmd --payload "$attack" --marker "$view" \
   --duration 5 --stop-when received --linger 1 --retry-after 3
 wait_probe "$world_pid"
-expect "$WORK/plain-outsider.json" '.readers[0].marker_samples > 0 and (.discovery.remote_writer_topics | any(. == "shoal/agent/1/sensor"))' \
+expect "$WORK/plain-outsider.json" '.readers[0].marker_samples > 0 and (.discovery.remote_writer_topics | any(. == "rt/shoal/agent_1/sensor"))' \
   "control: without DDS-Security the outsider sees the topic and reads agent 1's views"
 expect "$WORK/plain-world.json" '.readers[0].marker_samples > 0' \
   "control: without DDS-Security the outsider's commands reach the world"

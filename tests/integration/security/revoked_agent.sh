@@ -19,18 +19,18 @@ world() {  # world OUT.json ARGS...
   local out=$1
   shift
   probe_bg "$out" --secure "$creds" --identity world --name shoal-world \
-    --write shoal/agent/2/sensor --write shoal/agent/3/sensor --read shoal/agent/2/cmd --read shoal/agent/3/cmd \
+    --write rt/shoal/agent_2/sensor --write rt/shoal/agent_3/sensor --read rt/shoal/agent_2/cmd --read rt/shoal/agent_3/cmd \
     --payload "$view" --marker "$attack" --duration 8 "$@"
 }
 
 world "$WORK/world.json"
 world_pid=$PROBE_PID
 probe_bg "$WORK/agent3.json" --secure "$creds" --identity agent_3 --name shoal-agent-3 \
-  --read shoal/agent/3/sensor --write shoal/agent/3/cmd --payload legit --marker "$view" \
+  --read rt/shoal/agent_3/sensor --write rt/shoal/agent_3/cmd --payload legit --marker "$view" \
   --duration 6 --stop-when received --linger 1 --retry-after 3
 agent3_pid=$PROBE_PID
 probe "$WORK/revoked.json" --secure "$creds" --identity agent_2 --no-crl --name shoal-agent-2 \
-  --read shoal/agent/2/sensor --write shoal/agent/2/cmd --payload "$attack" --marker "$view" --duration 5 \
+  --read rt/shoal/agent_2/sensor --write rt/shoal/agent_2/cmd --payload "$attack" --marker "$view" --duration 5 \
   --stop-when received --retry-after 2
 wait_probe "$agent3_pid"
 wait_probe "$world_pid"
@@ -48,7 +48,7 @@ expect "$WORK/world.json" '.readers[0].samples_received == 0 and .writers[0].mat
 
 # The revoked agent with the CRL loaded cannot even start, and the diagnosis says why.
 probe "$WORK/revoked-with-crl.json" --secure "$creds" --identity agent_2 --name shoal-agent-2 \
-  --read shoal/agent/2/sensor --duration 0.2
+  --read rt/shoal/agent_2/sensor --duration 0.2
 expect "$WORK/revoked-with-crl.json" '.participant.created == false' "revoked agent 2 with the CRL: participant refused"
 expect "$WORK/revoked-with-crl.json" '.participant.diagnosis | any(.cause | test("revoked"))' \
   "the diagnosis names the revocation"
@@ -57,7 +57,7 @@ expect "$WORK/revoked-with-crl.json" '.participant.diagnosis | any(.cause | test
 world "$WORK/world-no-crl.json" --no-crl
 world_pid=$PROBE_PID
 probe "$WORK/revoked-vs-no-crl.json" --secure "$creds" --identity agent_2 --no-crl --name shoal-agent-2 \
-  --read shoal/agent/2/sensor --marker "$view" --duration 6 --stop-when received --retry-after 3
+  --read rt/shoal/agent_2/sensor --marker "$view" --duration 6 --stop-when received --retry-after 3
 wait_probe "$world_pid"
 expect "$WORK/revoked-vs-no-crl.json" '.readers[0].marker_samples > 0' \
   "control: a world that does not load the CRL serves agent 2"

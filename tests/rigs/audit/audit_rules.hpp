@@ -1,7 +1,7 @@
 #pragma once
 // The isolation rules of DESIGN.md section 1, checked on a discovery graph:
-// agent i has exactly one reader (shoal/agent/i/sensor) and one writer
-// (shoal/agent/i/cmd), plus shoal/agent/i/debug when it runs with --debug;
+// agent i has exactly one reader (rt/shoal/agent_i/sensor) and one writer
+// (rt/shoal/agent_i/cmd), plus rt/shoal/agent_i/debug when it runs with --debug;
 // the world reads only commands; the observer writes nothing. Pure: no DDS.
 
 #include <cstdint>

@@ -65,7 +65,7 @@ TEST(AuditRules, GivenAnAgentReadingANeighboursSensorThenItIsFlagged) {
   const auto v = check(g, two_agents());
   ASSERT_EQ(v.size(), 1u);
   EXPECT_NE(v[0].find("shoal-agent-1 "), std::string::npos);
-  EXPECT_NE(v[0].find("shoal/agent/10/sensor"), std::string::npos);
+  EXPECT_NE(v[0].find("rt/shoal/agent_10/sensor"), std::string::npos);
 }
 
 TEST(AuditRules, GivenAnAgentReadingTheGroundTruthThenItIsFlagged) {

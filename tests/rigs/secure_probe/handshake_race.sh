@@ -37,14 +37,14 @@ echo "agents=$agents retry_after=${retry}s stagger=${stagger}s load=$(cut -d' ' 
 failed_trials=0
 for ((t = 1; t <= trials; t++)); do
   args=()
-  for ((i = 1; i <= agents; i++)); do args+=(--write "shoal/agent/$i/sensor" --read "shoal/agent/$i/cmd"); done
+  for ((i = 1; i <= agents; i++)); do args+=(--write "rt/shoal/agent_$i/sensor" --read "rt/shoal/agent_$i/cmd"); done
   wait_s=$(echo "$agents * $stagger + 12" | bc -l)
   "$probe" --domain "$domain" --secure "$work/creds" --identity world --name shoal-world "${args[@]}" \
     --payload VIEW --duration "$wait_s" >"$work/world.json" 2>"$work/world.err" &
   pids=($!)
   for ((i = 1; i <= agents; i++)); do
     "$probe" --domain "$domain" --secure "$work/creds" --identity "agent_$i" --name "shoal-agent-$i" \
-      --read "shoal/agent/$i/sensor" --write "shoal/agent/$i/cmd" --marker VIEW --duration 11 \
+      --read "rt/shoal/agent_$i/sensor" --write "rt/shoal/agent_$i/cmd" --marker VIEW --duration 11 \
       --stop-when received --linger "$wait_s" --retry-after "$retry" >"$work/a$i.json" 2>"$work/a$i.err" &
     pids+=($!)
     [[ $stagger == 0 ]] || sleep "$stagger"

@@ -25,9 +25,9 @@ TopicTyping serialize(Sample sample) {
   return {type.getName(), type.m_isGetKeyDefined, RawSample(payload.data, payload.data + payload.length)};
 }
 
-// "shoal/agent/<id>/<leaf>" -> id, when the topic has that form.
+// "rt/shoal/agent_<id>/<leaf>" -> id, when the topic has that form.
 std::optional<std::uint32_t> agent_id(const std::string& topic, const std::string& leaf) {
-  const std::string prefix = "shoal/agent/";
+  const std::string prefix = "rt/shoal/agent_";
   const std::string suffix = "/" + leaf;
   if (topic.size() <= prefix.size() + suffix.size() || topic.rfind(prefix, 0) != 0 ||
       topic.compare(topic.size() - suffix.size(), suffix.size(), suffix) != 0) {

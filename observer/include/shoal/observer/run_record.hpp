@@ -10,7 +10,7 @@
 
 namespace shoal::observer {
 
-/// One robot's BINN landscape at one step (from shoal/agent/<id>/debug).
+/// One robot's BINN landscape at one step (from rt/shoal/agent_<id>/debug).
 struct LandscapeFrame {
   std::int64_t step = 0;
   int width = 0;

@@ -8,7 +8,7 @@
 namespace shoal::dds::profiles {
 
 inline constexpr const char* kParticipant = "shoal_participant";
-/// shoal/agent/<id>/sensor and /cmd: reliable, volatile, keep-last.
+/// rt/shoal/agent_<id>/sensor and /cmd: reliable, volatile, keep-last.
 inline constexpr const char* kControlWriter = "shoal_control_writer";
 inline constexpr const char* kControlReader = "shoal_control_reader";
 /// The observer's topics (state, run, end, debug): reliable, transient-local, keep-all.
