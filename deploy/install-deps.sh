@@ -21,6 +21,7 @@ packages=(
   openssl iproute2 python3 bc librsvg2-bin linux-perf
   clang libclang-rt-14-dev
   chromium
+  nodejs
 )
 case ${1:-} in
   --demo) packages=("${demo_packages[@]}") ;;
@@ -34,6 +35,11 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+
+# npm ships inside some nodejs builds (e.g. NodeSource's), as its own package in Debian's.
+if ! command -v npm >/dev/null 2>&1 && ! printf '%s\n' "${missing[@]}" | grep -qx nodejs; then
+  missing+=(npm)
+fi
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"

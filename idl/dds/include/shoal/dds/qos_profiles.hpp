@@ -8,7 +8,7 @@
 namespace shoal::dds::profiles {
 
 inline constexpr const char* kParticipant = "shoal_participant";
-/// shoal/agent/<id>/sensor and /cmd: best-effort, volatile, keep-last 1. In
+/// rt/shoal/agent_<id>/sensor and /cmd: best-effort, volatile, keep-last 1. In
 /// lock-step shoal repairs a loss itself (the world sends a late view again,
 /// an agent answers a repeated view with the same command).
 inline constexpr const char* kControlWriter = "shoal_control_writer";
