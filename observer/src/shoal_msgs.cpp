@@ -48,6 +48,14 @@ void put(CdrWriter& w, const WorldEvent& e) {
   w.string(e.detail);
 }
 
+void put(CdrWriter& w, const Vec2& v) {
+  w.f64(v.x);
+  w.f64(v.y);
+}
+
+template <class T>
+void put_sequence(CdrWriter& w, const std::vector<T>& items);
+
 void put(CdrWriter& w, const ObstacleInfo& o) {
   w.f64(o.x);
   w.f64(o.y);
@@ -55,6 +63,11 @@ void put(CdrWriter& w, const ObstacleInfo& o) {
   w.f64(o.vx);
   w.f64(o.vy);
   w.boolean(o.bounce);
+  w.u32(static_cast<std::uint32_t>(o.shape));
+  put_sequence(w, o.points);
+  put_sequence(w, o.waypoints);
+  w.f64(o.path_speed);
+  w.boolean(o.loop);
 }
 
 void put(CdrWriter& w, const ThreatInfo& t) {

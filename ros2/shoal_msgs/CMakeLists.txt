@@ -20,6 +20,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   msg/ObstaclePosition.msg
   msg/WorldEvent.msg
   msg/WorldState.msg
+  msg/Vec2.msg
   msg/ObstacleInfo.msg
   msg/ThreatInfo.msg
   msg/RunInfo.msg

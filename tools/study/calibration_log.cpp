@@ -165,7 +165,10 @@ std::string evaluations_csv(const std::vector<Dimension>& space, const std::vect
       for (const auto& c : e.cases) n += c.family == f && c.success ? 1 : 0;
       out += fmt::format(",{}", n);
     }
-    for (std::size_t i = 0; i < space.size() && i < e.setting.size(); ++i) out += "," + format_value(space[i], e.setting[i]);
+    for (std::size_t i = 0; i < space.size() && i < e.setting.size(); ++i) {
+      out += ',';
+      out += format_value(space[i], e.setting[i]);
+    }
     out += fmt::format(",{},{}\n", e.params_sha256, csv_number(e.wall_s));
   }
   return out;

@@ -438,17 +438,18 @@ void table_one(Context& c) {
 
 void figure_seven(Context& c) {
   auto& d = c.doc;
-  d.heading(2, "Fig. 7: proposed vs fixed ratio in the three families");
+  d.heading(2, "Fig. 7: the paper's method, shoal's and the fixed ratio in the three families");
   d.paragraph(fmt::format(
-      "{} cases per family. Mean ± sd over successful runs; savings = 1 − proposed / fixed-ratio of those means "
-      "(positive: the proposed method is faster / spends less). The paired columns use only the cases where both "
+      "{} cases per family. Mean ± sd over successful runs. The fixed ratio is the ablation of shoal's method, so "
+      "the savings compare those two: savings = 1 − shoal / fixed-ratio of those means "
+      "(positive: shoal's method is faster / spends less). The paired columns use only the cases where both "
       "methods succeeded, which removes the case-to-case spread.",
       c.plan.cases));
   std::vector<std::vector<std::string>> rows, savings, csv;
   BarChart time{"Fig. 7(a): escape time (successful runs)", "escape time [s]", {}, {}, "{:.1f}", {}};
   BarChart energy{"Fig. 7(b): energy (successful runs)", "energy [kJ]", {}, {}, "{:.2f}", {}};
   std::map<std::string, BarSeries> ts, es;
-  for (const auto& m : {"shoal", "fixed-ratio"}) {
+  for (const auto& m : {"paper", "shoal", "fixed-ratio"}) {
     ts[m] = {m, colour_of(m), {}, {}, {}};
     es[m] = {m, colour_of(m), {}, {}, {}};
   }
@@ -456,7 +457,7 @@ void figure_seven(Context& c) {
     time.groups.push_back(f);
     energy.groups.push_back(f);
     std::map<std::string, GroupStats> g;
-    for (const auto& m : {"shoal", "fixed-ratio"}) {
+    for (const auto& m : {"paper", "shoal", "fixed-ratio"}) {  // the paper's method beside shoal's
       g[m] = stats(c, f, m);
       const auto& s = g[m];
       rows.push_back({f, m, success_cell(s), ms_n(s.escape_time_success, 1), ms_n(s.energy_success, 2),
@@ -528,8 +529,8 @@ void figure_seven(Context& c) {
     const auto a = anatomy_table(c, f, {"shoal", "fixed-ratio"}, false);
     if (const auto t = anatomy_sentence("Proposed", f, a.at("shoal")); !t.empty()) c.summary_points.push_back(t);
   }
-  time.series = {ts["shoal"], ts["fixed-ratio"]};
-  energy.series = {es["shoal"], es["fixed-ratio"]};
+  time.series = {ts["paper"], ts["shoal"], ts["fixed-ratio"]};
+  energy.series = {es["paper"], es["shoal"], es["fixed-ratio"]};
   d.figure(FigureFiles::rel("fig7_time"), c.figures.write("fig7_time", bar_chart_svg(time)),
            "Fig. 7(a) recomputed: escape time, mean ± sd over successful runs (n under each bar).");
   d.figure(FigureFiles::rel("fig7_energy"), c.figures.write("fig7_energy", bar_chart_svg(energy)),
