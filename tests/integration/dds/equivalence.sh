@@ -40,6 +40,6 @@ compare() {  # LABEL SCENARIO METHOD [PARAMS]
 }
 
 for name in static moving new-threats; do
-  compare "$name" "$SHOAL_SOURCE/deploy/scenarios/$name.yaml" proposed
+  compare "$name" "$SHOAL_SOURCE/deploy/scenarios/$name.yaml" shoal
 done
 compare static-zhao-params "$SHOAL_SOURCE/deploy/scenarios/static.yaml" zhao "$params"

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Issue 5, test 7: no plaintext sensor payload is found in /dev/shm during a secure run. The test
-# scenario puts an obstacle with marker coordinates in the robots' sensing range, so every
-# SensorView carries the marker (x, y, radius as CDR doubles, followed by the empty threat list and
-# empty end_reason: a byte pattern only a SensorView holds). A scanner reads every Fast DDS
+# No plaintext sensor payload is found in /dev/shm during a secure run. The test scenario puts a
+# small box with a marker corner in the robots' sensing range; the whole box is in range, so every
+# SensorView carries its boundary as segments and one of them starts at the marker corner (x0, y0 as
+# CDR doubles: a byte pattern only a SensorView holds; the corner is exact in binary, so the world's
+# box outline reproduces it bit for bit). A scanner reads every Fast DDS
 # shared-memory file created during the run, over and over, while the run goes on (real time,
 # 4 s). The control: in the same run without DDS-Security the scanner finds the pattern, so a
 # leak would be seen. With DDS-Security not even the marker's first double may appear.
@@ -13,12 +14,15 @@ command -v python3 >/dev/null || fail "python3 is required for the /dev/shm scan
 
 creds=$WORK/creds
 make_credentials 3 "$creds"
-# Marker coordinates unique to this run (never in another test's memory).
-mx=$(printf '26.%06d%03d' $((RANDOM * 30 % 1000000)) $((RANDOM % 1000)))
-my=$(printf '26.%06d%03d' $((RANDOM * 30 % 1000000)) $((RANDOM % 1000)))
-mr=$(printf '0.5%05d%03d' $((RANDOM % 100000)) $((RANDOM % 1000)))
+# Marker coordinates unique to this run (never in another test's memory), multiples of 2^-20 so
+# that the box's centre +- half its size gives the corner back exactly.
+mx=$(awk -v a=$((RANDOM * 32 + RANDOM % 32)) 'BEGIN{printf "%.17g", 26 + a / 1048576}')
+my=$(awk -v a=$((RANDOM * 32 + RANDOM % 32)) 'BEGIN{printf "%.17g", 26 + a / 1048576}')
+mx2=$(awk -v x="$mx" 'BEGIN{printf "%.17g", x + 0.5}')
+my2=$(awk -v y="$my" 'BEGIN{printf "%.17g", y + 0.5}')
+mr=0
 cat >"$WORK/shm.yaml" <<EOF
-# Three robots in range of one marked obstacle; the threat only appears at the end.
+# Three robots in range of one marked box; the threat only appears at the end.
 name: shm-marker
 seed: 1
 arena: {width: 70, height: 70}
@@ -35,7 +39,7 @@ robots:
   - {id: 2, position: [23, 20]}
   - {id: 3, position: [20, 23]}
 obstacles:
-  - circle: {center: [$mx, $my], radius: $mr}
+  - box: {min: [$mx, $my], max: [$mx2, $my2]}
 EOF
 
 cat >"$WORK/scan.py" <<'EOF'
@@ -45,8 +49,8 @@ import glob, json, os, struct, sys, time
 x, y, r = (float(v) for v in sys.argv[1:4])
 stop, since = sys.argv[4], float(sys.argv[5])
 patterns = {
-    # SensedObstacle{x, y, radius}, then sequence<SensedThreat> length 0, then end_reason "" (length 1)
-    "sensor_view_obstacle": struct.pack("<ddd", x, y, r) + struct.pack("<II", 0, 1),
+    # a SensedObstacle segment from the marker corner: x0, y0
+    "sensor_view_obstacle": struct.pack("<dd", x, y),
     "marker_x_double": struct.pack("<d", x),
 }
 seen = {k: 0 for k in patterns}

@@ -25,7 +25,7 @@ expect2() {
 }
 expect2 "no subcommand" "subcommand"
 expect2 "unknown family" "family 'nowhere' is not one of" run --family nowhere --out "$WORK/s"
-expect2 "unknown method" "method 'bogus' is not one of" run --methods proposed,bogus --out "$WORK/s"
+expect2 "unknown method" "method 'bogus' is not one of" run --methods shoal,bogus --out "$WORK/s"
 expect2 "unknown parameter" "binn.nope: unknown parameter" run --set binn.nope=1 --out "$WORK/s"
 expect2 "value out of range" "binn.A=-1: binn.A: -1 is outside" run --set binn.A=-1 --out "$WORK/s"
 expect2 "malformed --set" "expected key=value" run --set binn.A --out "$WORK/s"

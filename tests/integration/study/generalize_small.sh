@@ -18,7 +18,7 @@ for opt in --seeds --cases --families --methods --jobs --out --dry-run; do
 done
 
 generalize() {
-  "$S" generalize --seeds tuning --cases 2 --families clutter,multi-threat --methods proposed,zhao --jobs 2 --out "$D" \
+  "$S" generalize --seeds tuning --cases 2 --families clutter,multi-threat --methods shoal,zhao --jobs 2 --out "$D" \
     >"$WORK/out.txt" 2>"$WORK/err.txt" || { cat "$WORK/err.txt" >&2; shoal_fail "shoal-study generalize exited with $?"; }
   tail -n 3 "$WORK/err.txt" >&2
 }
@@ -28,7 +28,7 @@ grep -q "8 runs: executed 8, reused 0, failed 0" "$WORK/err.txt" || shoal_fail "
 study_csv_check "$D/runs-tuning.csv" 8
 for c in clutter-100001 clutter-100002 multi-threat-100001 multi-threat-100002; do
   [[ -f $D/cases/$c.yaml ]] || shoal_fail "cases/$c.yaml missing"
-  for m in proposed zhao; do
+  for m in shoal zhao; do
     [[ -f $D/runs/$c/$m/summary.json ]] || shoal_fail "runs/$c/$m/summary.json missing"
   done
 done
@@ -44,9 +44,9 @@ engine=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["engine
 [[ ${#engine} -eq 64 ]] || shoal_fail "the JSON's engine fingerprint is '$engine'"
 grep -q "fingerprint \`$engine\`" "$md" || shoal_fail "the Markdown does not give the engine fingerprint"
 sha=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["params_sha256"])' "$D/generalization-tuning.json")
-grep -q "\"params_sha256\":\"$sha\"\|\"params_sha256\": \"$sha\"" "$D/runs/clutter-100001/proposed/summary.json" \
+grep -q "\"params_sha256\":\"$sha\"\|\"params_sha256\": \"$sha\"" "$D/runs/clutter-100001/shoal/summary.json" \
   || shoal_fail "the report's parameter SHA is not the runs' ($sha)"
-grep -q "^| family | proposed | zhao |$" "$md" || shoal_fail "no summary table with a column per method"
+grep -q "^| family | shoal | zhao |$" "$md" || shoal_fail "no summary table with a column per method"
 for f in clutter:2 multi-threat:2 "all families:4"; do
   n=$(grep -c "^| ${f%:*} | [0-9]/${f##*:} ([0-9]*–[0-9]* %) | [0-9]/${f##*:} ([0-9]*–[0-9]* %) |$" "$md" || true)
   [[ $n -eq 1 ]] || shoal_fail "summary row for '${f%:*}': $n rows of the form s/${f##*:} (lo–hi %)"
@@ -59,7 +59,7 @@ j = json.load(open(sys.argv[1]))
 rows = list(csv.DictReader(open(sys.argv[2])))
 assert j["seed_set"] == "tuning" and j["first_seed"] == 100001 and j["cases_per_family"] == 2, j
 got = {(r["family"], r["method"]): r for r in j["results"]}
-assert sorted(got) == [(f, m) for f in ("clutter", "multi-threat") for m in ("proposed", "zhao")], sorted(got)
+assert sorted(got) == [(f, m) for f in ("clutter", "multi-threat") for m in ("shoal", "zhao")], sorted(got)
 for (f, m), r in got.items():
     mine = [x for x in rows if x["family"] == f and x["method"] == m]
     ok = sum(x["success"] == "true" for x in mine)
@@ -77,14 +77,15 @@ grep -q "8 runs: executed 0, reused 8, failed 0" "$WORK/err.txt" || shoal_fail "
 shoal_pass "second invocation: executed 0, reused 8, every file identical"
 
 # the evaluation set: its own seeds, listed by --dry-run, which runs and writes nothing
-"$S" generalize --seeds evaluation --cases 2 --families clutter --methods proposed --out "$WORK/eval" --dry-run \
+"$S" generalize --seeds evaluation --cases 2 --families clutter --methods shoal --out "$WORK/eval" --dry-run \
   >"$WORK/plan.txt" 2>"$WORK/err.txt"
-[[ $(cat "$WORK/plan.txt") == $'clutter-900001 proposed\nclutter-900002 proposed' ]] \
+[[ $(cat "$WORK/plan.txt") == $'clutter-900001 shoal\nclutter-900002 shoal' ]] \
   || shoal_fail "the evaluation plan is not seeds 900001-900002: $(cat "$WORK/plan.txt")"
 [[ ! -e $WORK/eval ]] || shoal_fail "--dry-run wrote $WORK/eval"
 # the default method list is the agent library's
 "$S" generalize --seeds tuning --cases 1 --families clutter --out "$WORK/x" --dry-run >"$WORK/plan.txt" 2>/dev/null
-want=$("$SHOAL_BIN/shoal-sim" --help | sed -n 's/.*controller method: //p' | tr -d ' ' | tr ',' '\n' | sed 's/^/clutter-100001 /')
+want=$("$SHOAL_BIN/shoal-sim" --help | sed -n 's/.*controller method: //p' | sed 's/ *([^)]*)//g' | tr -d ' ' | tr ',' '\n' |
+  sed 's/^/clutter-100001 /')
 [[ $(cat "$WORK/plan.txt") == "$want" ]] || shoal_fail "the default methods are not shoal-sim's: $(tr '\n' ' ' <"$WORK/plan.txt")"
 shoal_pass "evaluation seeds 900001-... apart from the tuning ones; default methods = the library's"
 
@@ -100,7 +101,7 @@ expect2 "no seed set" --cases 1 --out "$WORK/y"
 expect2 "unknown seed set" --seeds everything --cases 1 --out "$WORK/y"
 expect2 "unknown family" --seeds tuning --families nowhere --out "$WORK/y"
 grep -q "family 'nowhere' is not one of" "$WORK/bad.txt" || shoal_fail "unknown family: no message naming it"
-expect2 "unknown method" --seeds tuning --methods proposed,bogus --out "$WORK/y"
+expect2 "unknown method" --seeds tuning --methods shoal,bogus --out "$WORK/y"
 expect2 "bad --set" --seeds tuning --set binn.nothing=1 --out "$WORK/y"
 [[ ! -e $WORK/y ]] || shoal_fail "bad input wrote a study directory"
 shoal_pass "bad input exits 2 and writes nothing"

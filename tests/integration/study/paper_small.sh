@@ -13,7 +13,7 @@ D=$WORK/paper
   || { cat "$WORK/err.txt" >&2; shoal_fail "shoal-study paper exited with $?"; }
 tail -n 3 "$WORK/err.txt" >&2
 
-# the runs: Table I 5 methods + Fig. 7 2 methods x 2 more families, the A and mu sweeps
+# the runs: Table I 6 methods + Fig. 7 3 methods (paper, shoal, fixed-ratio) x 2 more families, the A and mu sweeps
 # (a value equal to the default is the Table I run), 3 sigma runs
 value_of() { awk -v k="$2" '/^binn:/{g=1;next} /^[a-z]/{g=0} g && $1==k":"{print $2}' "$1"; }
 a_default=$(value_of "$D/params.yaml" A)
@@ -22,12 +22,12 @@ a_extra=6
 mu_extra=4
 for a in 1 5 10 15 20 40; do [[ $(awk -v x="$a" -v y="$a_default" 'BEGIN{print (x==y)}') == 1 ]] && a_extra=5; done
 for m in 0.1 0.5 1 5; do [[ $(awk -v x="$m" -v y="$mu_default" 'BEGIN{print (x==y)}') == 1 ]] && mu_extra=3; done
-expected=$((K * (5 + 4 + a_extra + mu_extra) + 3))
+expected=$((K * (6 + 6 + a_extra + mu_extra) + 3))
 grep -q "$expected runs: executed $expected, reused 0, failed 0" "$WORK/err.txt" \
   || shoal_fail "expected $expected runs executed (A=$a_default, mu=$mu_default)"
 study_csv_check "$D/runs.csv" "$expected"
 [[ $(study_csv_fields "$D/runs.csv" | head -n1) -eq 25 ]] || shoal_fail "runs.csv does not have 25 columns"
-for m in proposed fixed-ratio zhao novak berlinger; do
+for m in paper shoal fixed-ratio zhao novak berlinger; do
   n=$(awk -F, -v m="$m" '$1=="moving" && $4==m && $5==""' "$D/runs.csv" | wc -l)
   [[ $n -eq $K ]] || shoal_fail "runs.csv: $n default moving rows for $m, expected $K"
 done
@@ -39,15 +39,15 @@ for f in report.md report.html params.yaml tables/table1.csv tables/fig7.csv tab
          tables/fig10.csv tables/fig11b.csv; do
   [[ -s $D/$f ]] || shoal_fail "$f is missing or empty"
 done
-study_csv_check "$D/tables/table1.csv" 5
-study_csv_check "$D/tables/fig7.csv" 6
+study_csv_check "$D/tables/table1.csv" 6
+study_csv_check "$D/tables/fig7.csv" 9
 study_csv_check "$D/tables/table2.csv" 6
 study_csv_check "$D/tables/table3.csv" 4
 study_csv_check "$D/tables/fig10.csv" 3
 study_csv_check "$D/tables/fig11b.csv" 2
 figures="table1_success table1_time table1_energy fig7_time fig7_energy table2_time table2_energy table3_time
          table3_energy fig10_clearance fig10_run_sigma-1.4 fig10_run_sigma-0.5 fig10_run_sigma-0.1 fig11b_aligned
-         example_proposed example_fixed-ratio example_zhao example_novak example_berlinger"
+         example_paper example_shoal example_fixed-ratio example_zhao example_novak example_berlinger"
 for f in $figures; do
   [[ -s $D/figures/$f.svg ]] || shoal_fail "figures/$f.svg is missing"
   grep -q "<svg" "$D/figures/$f.svg" || shoal_fail "figures/$f.svg is not SVG"

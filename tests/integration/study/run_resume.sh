@@ -11,7 +11,7 @@ S=$SHOAL_BIN/shoal-study
 D=$WORK/study
 
 run_study() {
-  "$S" run --family moving,static --cases 2 --methods proposed,zhao --set binn.A=5 --jobs 2 --out "$D" \
+  "$S" run --family moving,static --cases 2 --methods shoal,zhao --set binn.A=5 --jobs 2 --out "$D" \
     >"$WORK/out.txt" 2>"$WORK/err.txt" || { cat "$WORK/err.txt" >&2; shoal_fail "shoal-study run exited with $?"; }
   cat "$WORK/err.txt" >&2
 }
@@ -30,7 +30,7 @@ done
 [[ $(cut -d, -f5 "$D/runs.csv" | tail -n +2 | sort -u) == "binn.A=5" ]] || shoal_fail "overrides column is not binn.A=5 on every row"
 for c in moving-001 moving-002 static-001 static-002; do
   [[ -f $D/cases/$c.yaml ]] || shoal_fail "cases/$c.yaml missing"
-  for m in proposed zhao; do
+  for m in shoal zhao; do
     [[ -f $D/runs/$c/$m+binn.A=5/summary.json ]] || shoal_fail "runs/$c/$m+binn.A=5/summary.json missing"
   done
 done
@@ -54,10 +54,10 @@ grep -q "8 runs: executed 0, reused 8, failed 0" "$WORK/err.txt" || shoal_fail "
 shoal_pass "second invocation: executed 0, reused 8, every file identical"
 
 # damage: a missing summary, a torn summary, a foreign params digest -> exactly those redone
-rm "$D/runs/moving-001/proposed+binn.A=5/summary.json"
+rm "$D/runs/moving-001/shoal+binn.A=5/summary.json"
 head -c 40 "$D/runs/static-002/zhao+binn.A=5/summary.json" >"$WORK/torn" && mv "$WORK/torn" "$D/runs/static-002/zhao+binn.A=5/summary.json"
-sed -i 's/"params_sha256": "[0-9a-f]*"/"params_sha256": "0000"/' "$D/runs/static-001/proposed+binn.A=5/summary.json"
-sed -i 's/"engine": "[0-9a-f]*"/"engine": "0000"/' "$D/runs/moving-002/proposed+binn.A=5/study_run.json"
+sed -i 's/"params_sha256": "[0-9a-f]*"/"params_sha256": "0000"/' "$D/runs/static-001/shoal+binn.A=5/summary.json"
+sed -i 's/"engine": "[0-9a-f]*"/"engine": "0000"/' "$D/runs/moving-002/shoal+binn.A=5/study_run.json"
 rm "$D/runs/static-001/zhao+binn.A=5/study_run.json"
 run_study
 grep -q "8 runs: executed 5, reused 3, failed 0" "$WORK/err.txt" || shoal_fail "damaged runs were not (all, only) redone"
@@ -65,11 +65,11 @@ grep -q "8 runs: executed 5, reused 3, failed 0" "$WORK/err.txt" || shoal_fail "
 shoal_pass "missing, torn, other-parameter, other-engine and unmarked results redone (5), the rest reused (3), outputs identical"
 
 # other parameters are other runs
-"$S" run --family moving --cases 2 --methods proposed --set binn.A=10 --jobs 2 --out "$D" 2>"$WORK/err.txt"
+"$S" run --family moving --cases 2 --methods shoal --set binn.A=10 --jobs 2 --out "$D" 2>"$WORK/err.txt"
 grep -q "2 runs: executed 2, reused 0" "$WORK/err.txt" || shoal_fail "a new --set value reused old runs"
 # and an override equal to the default is the default run
-"$S" run --family moving --cases 1 --methods proposed --jobs 1 --out "$D" 2>"$WORK/err.txt"
-default_a=$(awk '/^binn:/{g=1;next} /^[a-z]/{g=0} g && $1=="A:"{print $2}' "$D/runs/moving-001/proposed/params.yaml")
-"$S" run --family moving --cases 1 --methods proposed --set "binn.A=$default_a" --jobs 1 --out "$D" 2>"$WORK/err.txt"
+"$S" run --family moving --cases 1 --methods shoal --jobs 1 --out "$D" 2>"$WORK/err.txt"
+default_a=$(awk '/^binn:/{g=1;next} /^[a-z]/{g=0} g && $1=="A:"{print $2}' "$D/runs/moving-001/shoal/params.yaml")
+"$S" run --family moving --cases 1 --methods shoal --set "binn.A=$default_a" --jobs 1 --out "$D" 2>"$WORK/err.txt"
 grep -q "1 runs: executed 0, reused 1" "$WORK/err.txt" || shoal_fail "--set binn.A=$default_a (the default) did not reuse the default run"
 shoal_pass "new parameters run anew; an override equal to the default reuses the default run"
