@@ -14,10 +14,11 @@ command -v python3 >/dev/null || fail "python3 is required for the /dev/shm scan
 
 creds=$WORK/creds
 make_credentials 3 "$creds"
-# Marker coordinates unique to this run (never in another test's memory), multiples of 2^-20 so
+# Marker coordinates unique to this run (never in another test's memory), in [24, 25) so the whole
+# box lies within R_s of robot 2, and multiples of 2^-20 so
 # that the box's centre +- half its size gives the corner back exactly.
-mx=$(awk -v a=$((RANDOM * 32 + RANDOM % 32)) 'BEGIN{printf "%.17g", 26 + a / 1048576}')
-my=$(awk -v a=$((RANDOM * 32 + RANDOM % 32)) 'BEGIN{printf "%.17g", 26 + a / 1048576}')
+mx=$(awk -v a=$((RANDOM * 32 + RANDOM % 32)) 'BEGIN{printf "%.17g", 24 + a / 1048576}')
+my=$(awk -v a=$((RANDOM * 32 + RANDOM % 32)) 'BEGIN{printf "%.17g", 24 + a / 1048576}')
 mx2=$(awk -v x="$mx" 'BEGIN{printf "%.17g", x + 0.5}')
 my2=$(awk -v y="$my" 'BEGIN{printf "%.17g", y + 0.5}')
 mr=0
