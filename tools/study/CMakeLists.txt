@@ -23,6 +23,7 @@ add_library(shoal_study_core STATIC
   paper_report.cpp
   paper_command.cpp
   seed_sets.cpp
+  generated_case.cpp
   generalize_report.cpp
   generalize_command.cpp
   calibration_space.cpp
