@@ -3,6 +3,7 @@ add_library(shoal_world
   src/scenario_loader.cpp
   src/random_placement.cpp
   src/spatial_grid.cpp
+  src/threat_placement.cpp
   src/world.cpp
   src/shape.cpp
 )

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "shoal/contract/threat_event.hpp"
 #include "shoal/observer/csv.hpp"
 #include "shoal/observer/pictures.hpp"
 
@@ -109,6 +110,18 @@ void RunWriter::add(const WorldState& in) {
                                  to_string(r.mode), r.hierarchy, r.alpha_attraction);
   }
   for (const auto& e : state.events) {
+    // where a threat appeared is known once it has (beside_swarm threats)
+    if (e.kind == EventKind::ThreatAppeared && e.other >= 0 &&
+        static_cast<std::size_t>(e.other) < record_.info.threats.size()) {
+      if (const auto p = threat_appeared_position(e.detail)) {
+        auto& t = record_.info.threats[static_cast<std::size_t>(e.other)];
+        if (t.x != p->x || t.y != p->y) {
+          t.x = p->x;
+          t.y = p->y;
+          info_changed_ = true;
+        }
+      }
+    }
     events_ << fmt::format("{:.10g},{},{},{},{},{}\n", state.time_s, state.step, to_string(e.kind), e.robot_id, e.other,
                            csv_field(e.detail));
   }
@@ -144,6 +157,7 @@ Summary RunWriter::finish(const std::string& end_reason, bool complete, bool pic
   s.success = s.success && complete;
   s.end_reason = end_reason;
   s.version = SHOAL_VERSION;
+  if (info_changed_) write_file(dir_ / "run_info.json", run_info_json(record_.info));
   write_file(dir_ / "summary.json", to_json(s));
   if (pictures) write_pictures(record_, dir_);
   return s;

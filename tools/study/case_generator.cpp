@@ -52,7 +52,7 @@ bool safe_region_exists(const std::vector<Threat>& threats) {
   for (double x = 1.0; x < kArena; x += 1.0) {
     for (double y = 1.0; y < kArena; y += 1.0) {
       bool ok = true;
-      for (const auto& t : threats) ok = ok && dist({x, y}, t.p) >= kSafe + 2.0;
+      for (const auto& t : threats) ok = ok && (t.beside || dist({x, y}, t.p) >= kSafe + 2.0);
       if (ok) return true;
     }
   }
@@ -136,18 +136,16 @@ std::optional<Case> try_case(Family family, world::SplitMix64& rng) {
     if (placed != n_moving) return std::nullopt;
   }
   if (family == Family::NewThreats) {
-    // two more threats that appear beside the swarm's way out (Fig. 6: seen
-    // by a robot on the swarm's flank), the first while it escapes, the
-    // second about where it comes to rest
+    // two more threats that appear 3-6.5 m beyond the swarm's flank,
+    // wherever it is by then (Fig. 6: seen by a robot on the flank), the
+    // first while it escapes, the second about where it comes to rest.
+    // Placed beside the swarm's expected way out instead, 9 of 12 failed
+    // tuning runs had a threat no robot ever came within R_s of.
     const double t2 = rng.uniform(18.0, 28.0), t3 = rng.uniform(36.0, 46.0);
-    auto flank = [&] { return (rng.uniform() < 0.5 ? -1.0 : 1.0) * rng.uniform(9.0, 13.0); };
-    c.threats.push_back({along(rng.uniform(0.7, 1.0) * (5.0 + 0.8 * t2) - 3.0, flank()), t2});
-    c.threats.push_back({along(rng.uniform(24.0, 32.0), flank()), t3});
-    for (const auto& t : c.threats) {
-      if (!inside(t.p, 2.0)) return std::nullopt;
-      for (const auto& s : c.shapes) {
-        if (dist(t.p, s.c) < s.radius() + 2.0) return std::nullopt;
-      }
+    auto flank = [&] { return (rng.uniform() < 0.5 ? -1.0 : 1.0) * rng.uniform(3.0, 6.5); };
+    for (const double t : {t2, t3}) {
+      const double ahead = rng.uniform(-4.0, 2.0);
+      c.threats.push_back({{0.0, 0.0}, t, Vec{ahead, flank()}});
     }
   }
   if (!safe_region_exists(c.threats)) return std::nullopt;

@@ -18,7 +18,13 @@ std::string case_yaml(const CaseHeader& h, const Case& c) {
       "safe_distance: {}\nsensing_range: {}\nrobot_radius: {}\nmax_speed: 1.4\n",
       h.family, h.seed, h.seed, h.width, h.height, c.t_max, h.safe_distance, h.sensing_range, h.robot_radius);
   y += "threats:\n";
-  for (const auto& t : c.threats) y += fmt::format("  - {{position: [{:.2f}, {:.2f}], appear_at: {:.1f}}}\n", t.p.x, t.p.y, t.t);
+  for (const auto& t : c.threats) {
+    if (t.beside) {
+      y += fmt::format("  - {{beside_swarm: {{ahead: {:.2f}, side: {:.2f}}}, appear_at: {:.1f}}}\n", t.beside->x, t.beside->y, t.t);
+    } else {
+      y += fmt::format("  - {{position: [{:.2f}, {:.2f}], appear_at: {:.1f}}}\n", t.p.x, t.p.y, t.t);
+    }
+  }
   y += "robots:\n";
   for (std::size_t i = 0; i < c.robots.size(); ++i) {
     y += fmt::format("  - {{id: {}, position: [{:.2f}, {:.2f}]}}\n", i + 1, c.robots[i].x, c.robots[i].y);

@@ -3,6 +3,7 @@
 // and write: plain geometry, and the scenario YAML of a generated case.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ struct Shape {  // an obstacle as a generator places it: a box or a circle
 struct Threat {
   Vec p;
   double t;  ///< appears at [s]
+  /// beside_swarm placement instead of p: {ahead, side} of the swarm when it appears [m]
+  std::optional<Vec> beside = std::nullopt;
 };
 
 struct Case {

@@ -283,7 +283,7 @@ std::string_view family_summary(Family f) {
   switch (f) {
     case Family::Static: return "the paper's layout: a threat in a corner, 13 robots, a 70 m arena, 3-5 static obstacles across the way out";
     case Family::Moving: return "the paper's layout with 2 static obstacles and one moving obstacle crossing the way out";
-    case Family::NewThreats: return "the paper's layout with two more threats appearing beside the swarm's way out";
+    case Family::NewThreats: return "the paper's layout with two more threats appearing 3-6.5 m beyond the swarm's flank, wherever it is when they appear";
     case Family::ThreatAnywhere: return "the threat in a corner, beside a wall or near the arena's centre (cycling with the seed), the swarm on a random side of it";
     case Family::SwarmSize: return "5 to 50 robots (5, 8, 10, 13, 16, 20, 25, 30, 35, 40, 45, 50), the arena 70 sqrt(N/13) m a side, at least 70 m";
     case Family::ArenaSize: return "arenas 50 to 150 m wide (steps of 10 m, cycling) and 50 to 150 m high (random, steps of 5 m), 13 robots";

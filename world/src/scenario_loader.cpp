@@ -276,14 +276,28 @@ void read_threats(Reader& root, Scenario& s, std::string_view source) {
   if (!list.IsSequence() || list.size() == 0) root.fail(list, "threats", "must be a non-empty list");
   for (std::size_t i = 0; i < list.size(); ++i) {
     Reader t(list[i], fmt::format("threats[{}]", i), source);
-    const auto p = t.point("position");
     const double at = t.non_negative("appear_at", 0.0);
-    if (p[0] < 0.0 || p[1] < 0.0 || p[0] > s.arena.width || p[1] > s.arena.height) {
-      t.fail(t.node()["position"], t.field("position"), fmt::format("({}, {}) is outside the arena", p[0], p[1]));
-    }
     if (at > s.t_max) t.fail(t.node()["appear_at"], t.field("appear_at"), fmt::format("{} s is after t_max", at));
+    const bool fixed = t.has("position"), beside = t.has("beside_swarm");
+    if (fixed == beside) t.fail_here(t.path(), "needs exactly one of position or beside_swarm");
+    if (fixed) {
+      const auto p = t.point("position");
+      if (p[0] < 0.0 || p[1] < 0.0 || p[0] > s.arena.width || p[1] > s.arena.height) {
+        t.fail(t.node()["position"], t.field("position"), fmt::format("({}, {}) is outside the arena", p[0], p[1]));
+      }
+      s.threats.push_back({p[0], p[1], at});
+      s.threat_placements.emplace_back();
+    } else {
+      Reader b(t.get("beside_swarm"), t.field("beside_swarm"), source);
+      BesideSwarm place;
+      place.ahead = b.number("ahead", 0.0);
+      place.side = b.number("side");
+      place.course_window = b.positive("course_window", place.course_window);
+      b.finish();
+      s.threats.push_back({s.arena.width / 2.0, s.arena.height / 2.0, at});
+      s.threat_placements.push_back(place);
+    }
     t.finish();
-    s.threats.push_back({p[0], p[1], at});
   }
 }
 

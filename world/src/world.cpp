@@ -2,13 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <limits>
 #include <set>
 #include <utility>
 
 #include <fmt/format.h>
 
+#include "shoal/contract/threat_event.hpp"
 #include "shoal/world/shape.hpp"
 #include "shoal/world/spatial_grid.hpp"
+#include "shoal/world/threat_placement.hpp"
 
 namespace shoal::world {
 namespace {
@@ -121,6 +125,9 @@ struct World::Impl {
   SpatialGrid static_grid;
   SpatialGrid moving_grid;
   std::vector<WorldEvent> pending;  // events raised between steps (lost, rejoined)
+  std::vector<bool> threat_placed;  // a beside_swarm threat has its position
+  std::deque<std::pair<double, Vec2>> centroids;  // (time, swarm centroid), for beside_swarm threats
+  double course_window = 0.0;       // the longest course a beside_swarm threat looks back on [s]
 
   Impl(Scenario s, SensingIndex i)
       : sc(std::move(s)),
@@ -140,8 +147,93 @@ struct World::Impl {
       }
     }
     threat_announced.assign(sc.threats.size(), false);
+    threat_placed.assign(sc.threats.size(), false);
     for (const auto& t : sc.threats) last_threat_time = std::max(last_threat_time, t.appear_at_s);
+    for (const auto& p : sc.threat_placements) {
+      if (p) course_window = std::max(course_window, p->course_window);
+    }
     rebuild_dynamic_grids();
+    place_appearing_threats();
+  }
+
+  const BesideSwarm* placement(std::size_t k) const {
+    return k < sc.threat_placements.size() && sc.threat_placements[k] ? &*sc.threat_placements[k] : nullptr;
+  }
+
+  // The centroid of the robots still in the swarm, remembered while some
+  // beside_swarm threat may still need the swarm's course.
+  void record_centroid() {
+    if (course_window <= 0.0) return;
+    Vec2 c;
+    int n = 0;
+    for (const auto& b : bodies) {
+      if (b.lost) continue;
+      c.x += b.x;
+      c.y += b.y;
+      ++n;
+    }
+    if (n == 0) return;
+    centroids.emplace_back(time(), Vec2{c.x / n, c.y / n});
+    while (centroids.size() > 2 && centroids[1].first <= time() - course_window + 1e-9) centroids.pop_front();
+  }
+
+  SwarmCourse swarm_course(const BesideSwarm& place) const {
+    SwarmCourse s;
+    if (centroids.empty()) return s;
+    s.centroid = centroids.back().second;
+    // the course over the threat's window; a swarm that has not moved has the
+    // course away from the nearest threat already there
+    Vec2 from = centroids.front().second;
+    for (const auto& [t, c] : centroids) {
+      if (t >= time() - place.course_window - 1e-9) {
+        from = c;
+        break;
+      }
+    }
+    Vec2 d{s.centroid.x - from.x, s.centroid.y - from.y};
+    if (std::hypot(d.x, d.y) < 0.5) {
+      d = Vec2{1.0, 0.0};
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < sc.threats.size(); ++k) {
+        if (!threat_placed[k] || !threat_active(k)) continue;
+        const Vec2 away{s.centroid.x - sc.threats[k].x, s.centroid.y - sc.threats[k].y};
+        const double n = std::hypot(away.x, away.y);
+        if (n > 1e-9 && n < best) {
+          best = n;
+          d = away;
+        }
+      }
+    }
+    const double n = std::hypot(d.x, d.y);
+    s.direction = Vec2{d.x / n, d.y / n};
+    for (const auto& b : bodies) {
+      if (b.lost) continue;
+      const double lateral = -(b.x - s.centroid.x) * s.direction.y + (b.y - s.centroid.y) * s.direction.x;
+      s.left_edge = std::max(s.left_edge, lateral);
+      s.right_edge = std::max(s.right_edge, -lateral);
+    }
+    return s;
+  }
+
+  // Fixes the position of every threat that appears now: fixed ones are
+  // where the scenario says, beside_swarm ones beside the swarm as it is.
+  void place_appearing_threats() {
+    if (centroids.empty()) record_centroid();
+    for (std::size_t k = 0; k < sc.threats.size(); ++k) {
+      if (threat_placed[k] || !threat_active(k)) continue;
+      threat_placed[k] = true;
+      const BesideSwarm* place = placement(k);
+      if (place == nullptr) continue;
+      const auto blocked = [&](Vec2 p) {
+        for (const auto& o : obstacles) {
+          if (disk_touches(o.placed, p, kThreatClearance)) return true;
+        }
+        return false;
+      };
+      const Vec2 p = place_beside_swarm(*place, swarm_course(*place), sc.arena, blocked);
+      sc.threats[k].x = p.x;
+      sc.threats[k].y = p.y;
+    }
   }
 
   double time() const { return static_cast<double>(step) * sc.dt; }
@@ -189,7 +281,7 @@ struct World::Impl {
       if (!threat_announced[k] && threat_active(k)) {
         threat_announced[k] = true;
         st.events.push_back({EventKind::ThreatAppeared, 0, static_cast<std::int64_t>(k),
-                             fmt::format("threat {} at ({}, {})", k + 1, sc.threats[k].x, sc.threats[k].y)});
+                             threat_appeared_detail(k, sc.threats[k].x, sc.threats[k].y)});
       }
     }
   }
@@ -407,6 +499,8 @@ WorldState World::advance(std::span<const std::optional<Command>> commands) {
   w.rebuild_dynamic_grids();
   w.detect_contacts(st);
   w.apply_end_rule(st.escaped, st.time_s);
+  w.record_centroid();
+  w.place_appearing_threats();
   return st;
 }
 

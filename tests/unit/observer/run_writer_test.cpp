@@ -1,6 +1,8 @@
 // The run directory as RunWriter writes it.
 #include "shoal/observer/run_writer.hpp"
 
+#include "shoal/contract/threat_event.hpp"
+
 #include <unistd.h>
 
 #include <filesystem>
@@ -111,6 +113,20 @@ TEST_F(RunWriterTest, GivenADirectoryThatCannotBeCreated_WhenOpened_ThenItThrows
   std::filesystem::create_directories(dir_);
   std::ofstream(dir_ / "file") << "x";
   EXPECT_THROW(RunWriter(dir_ / "file" / "sub", info_), std::runtime_error);
+}
+
+TEST_F(RunWriterTest, GivenAThreatAppearingElsewhereThanRunInfoSaid_WhenFinished_ThenRunInfoHoldsWhereItAppeared) {
+  {
+    RunWriter w(dir_, info_);
+    EXPECT_EQ(nlohmann::json::parse(read(dir_ / "run_info.json"))["threats"][0]["x"], 0.0);
+    WorldState s = state(0, Mode::Align, false);
+    s.events.push_back({EventKind::ThreatAppeared, 0, 0, threat_appeared_detail(0, 10.123456789, 3.25)});
+    w.add(s);
+    w.finish("t_max", true);
+  }
+  const auto info = nlohmann::json::parse(read(dir_ / "run_info.json"));
+  EXPECT_EQ(info["threats"][0]["x"], 10.123456789);
+  EXPECT_EQ(info["threats"][0]["y"], 3.25);
 }
 
 }  // namespace

@@ -348,5 +348,29 @@ TEST(ScenarioErrors, GivenAMissingFile_WhenLoaded_ThenTheErrorNamesIt) {
   }
 }
 
+TEST(ScenarioLoader, GivenABesideSwarmThreat_WhenLoaded_ThenItHasAPlacementAndNoFixedPosition) {
+  ScenarioText t;
+  t.insert_after(6, "  - {beside_swarm: {ahead: 1.5, side: -4}, appear_at: 3}");
+  const Scenario b = parse_scenario(t.text(), "s.yaml");
+  ASSERT_EQ(b.threats.size(), 2u);
+  ASSERT_EQ(b.threat_placements.size(), 2u);
+  EXPECT_FALSE(b.threat_placements[0].has_value());
+  ASSERT_TRUE(b.threat_placements[1].has_value());
+  EXPECT_DOUBLE_EQ(b.threat_placements[1]->ahead, 1.5);
+  EXPECT_DOUBLE_EQ(b.threat_placements[1]->side, -4.0);
+  EXPECT_DOUBLE_EQ(b.threats[1].appear_at_s, 3.0);
+}
+
+TEST(ScenarioLoader, GivenAThreatWithBothOrNeitherPlacement_WhenLoaded_ThenTheErrorNamesTheThreat) {
+  EXPECT_EQ(ScenarioText().insert_after(6, "  - {position: [3, 3], beside_swarm: {side: 4}}").error(),
+            "s.yaml:7: threats[1]: needs exactly one of position or beside_swarm");
+  EXPECT_EQ(ScenarioText().insert_after(6, "  - {appear_at: 2}").error(),
+            "s.yaml:7: threats[1]: needs exactly one of position or beside_swarm");
+  EXPECT_NE(ScenarioText().insert_after(6, "  - {beside_swarm: {ahead: 1}}").error().find("threats[1].beside_swarm.side: is missing"),
+            std::string::npos);
+  EXPECT_NE(ScenarioText().insert_after(6, "  - {beside_swarm: {side: 1, over: 2}}").error().find("beside_swarm.over: unknown key"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace shoal::world

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "scenario_builder.hpp"
+#include "shoal/contract/threat_event.hpp"
 #include "shoal/world/world.hpp"
 
 namespace shoal::world {
@@ -133,6 +134,55 @@ TEST(WorldKinematics, GivenAScenario_WhenAskedForRunInfo_ThenItCopiesTheScenario
   EXPECT_EQ(info.max_speed, sc.max_speed);
   EXPECT_EQ(w.index_of(7), 1u);
   EXPECT_FALSE(w.index_of(5).has_value());
+}
+
+TEST(BesideSwarmThreat, GivenASwarmMovingEast_WhenTheThreatAppears_ThenItIsBesideTheSwarmsLeftEdge) {
+  Scenario sc = ScenarioBuilder().arena(100, 100).robot(1, 20, 50).robot(2, 20, 52).robot(3, 22, 48).threat(2, 2, 0.0).build();
+  sc.threats.push_back(ThreatInfo{50, 50, 1.0});
+  sc.threat_placements = {std::nullopt, BesideSwarm{2.0, 5.0, 0.5}};
+  World w(sc);
+  WorldState s;
+  for (int k = 0; k < 10; ++k) s = advance_all(w, {{{0.0, 1.0}}, {{0.0, 1.0}}, {{0.0, 1.0}}});
+  // at t = 1 s the swarm's centroid is (21.67 + 1, 50); its left edge (north) is robot 2, 2 m north
+  const auto& t = w.scenario().threats[1];
+  EXPECT_NEAR(t.x, 20.0 + 2.0 / 3.0 + 1.0 + 2.0, 1e-9);
+  EXPECT_NEAR(t.y, 50.0 + 2.0 + 5.0, 1e-9);
+  // it is announced, with its position, in the step it appears
+  s = advance_all(w, {{{0.0, 1.0}}, {{0.0, 1.0}}, {{0.0, 1.0}}});
+  ASSERT_EQ(count(s, EventKind::ThreatAppeared), 1);
+  EXPECT_EQ(s.events[0].detail, threat_appeared_detail(1, t.x, t.y));
+  const auto parsed = threat_appeared_position(s.events[0].detail);
+  ASSERT_TRUE(parsed.has_value());
+  EXPECT_EQ(parsed->x, t.x);
+  EXPECT_EQ(parsed->y, t.y);
+  // and sensed by the robot on that flank
+  bool sensed = false;
+  for (const auto& th : w.sense(1).threats) sensed = sensed || (th.x == t.x && th.y == t.y);
+  EXPECT_TRUE(sensed);
+}
+
+TEST(BesideSwarmThreat, GivenTheWallOnTheAskedSide_WhenTheThreatAppears_ThenItAppearsOnTheOtherSide) {
+  Scenario sc = ScenarioBuilder().arena(100, 100).robot(1, 50, 95).robot(2, 52, 95).threat(2, 2, 0.0).build();
+  sc.threats.push_back(ThreatInfo{50, 50, 0.5});
+  sc.threat_placements = {std::nullopt, BesideSwarm{0.0, 6.0, 0.5}};  // left of an eastward course: north, past the wall
+  World w(sc);
+  for (int k = 0; k < 6; ++k) advance_all(w, {{{0.0, 1.0}}, {{0.0, 1.0}}});
+  const auto& t = w.scenario().threats[1];
+  EXPECT_NEAR(t.y, 95.0 - 6.0, 1e-9);
+  EXPECT_GT(t.x, 50.0);
+}
+
+TEST(BesideSwarmThreat, GivenTheSameScenarioTwice_WhenRun_ThenTheThreatAppearsAtTheSamePoint) {
+  Scenario sc = ScenarioBuilder().arena(60, 60).robot(1, 20, 30).robot(2, 22, 31).threat(2, 2, 0.0).build();
+  sc.threats.push_back(ThreatInfo{30, 30, 0.3});
+  sc.threat_placements = {std::nullopt, BesideSwarm{1.0, -3.0, 3.0}};
+  World a(sc), b(sc);
+  for (int k = 0; k < 5; ++k) {
+    advance_all(a, {{{0.3, 0.8}}, {{0.2, 0.9}}});
+    advance_all(b, {{{0.3, 0.8}}, {{0.2, 0.9}}});
+  }
+  EXPECT_EQ(a.scenario().threats[1].x, b.scenario().threats[1].x);
+  EXPECT_EQ(a.scenario().threats[1].y, b.scenario().threats[1].y);
 }
 
 }  // namespace

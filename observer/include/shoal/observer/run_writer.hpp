@@ -39,6 +39,7 @@ class RunWriter {
  private:
   std::filesystem::path dir_;
   RunRecord record_;
+  bool info_changed_ = false;  ///< a threat appeared elsewhere than run_info.json said
   std::ofstream trajectories_;
   std::ofstream events_;
   std::ofstream obstacles_;   ///< only when some obstacle moves

@@ -3,6 +3,7 @@
 // Shapes (boxes, walls) are already turned into circles by the loader.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,19 @@ struct RobotSpawn {
   double x = 0.0;
   double y = 0.0;
   double heading = 0.0;  ///< [rad]
+};
+
+/// A threat placed where the swarm is when it appears (`beside_swarm:` in the
+/// YAML) rather than at a fixed point: `ahead` metres along the swarm's course
+/// (its centroid's displacement over the last `course_window` seconds) from
+/// its centroid, and `side` metres beyond the swarm's edge on its left
+/// (negative: right), the edge being its outermost robot on that side. If
+/// that point is outside the arena or in an obstacle, the other side is
+/// tried, then the point is moved into the arena.
+struct BesideSwarm {
+  double ahead = 0.0;          ///< [m]
+  double side = 0.0;           ///< [m] beyond the swarm's edge, positive to the left of the course
+  double course_window = 3.0;  ///< [s]
 };
 
 struct Scenario {
@@ -32,7 +46,8 @@ struct Scenario {
   double robot_radius = 0.2;   ///< [m]
   double max_speed = 1.4;      ///< V_max enforced by the world [m/s]
   std::vector<RobotSpawn> robots;     ///< sorted by id
-  std::vector<ThreatInfo> threats;
+  std::vector<ThreatInfo> threats;   ///< a beside_swarm threat's x, y: the arena centre until it appears
+  std::vector<std::optional<BesideSwarm>> threat_placements;  ///< one per threat; empty: fixed position
   std::vector<ObstacleInfo> obstacles;
 };
 
