@@ -87,9 +87,11 @@ Command BinnController::step(const SensorView& view) {
   mode_ = next_mode(mode_, in, params_.rules.handoff_needs_no_threat);
   if (mode_before == Mode::Align && mode_ == Mode::Follow) flight_origin_ = SensedThreat{view.self.x, view.self.y};
   if (mode_ == Mode::Escape && mode_before != Mode::Escape) escape_step_ = view.step;
-  if (params_.rules.newest_escape_leads && mode_before == Mode::Escape && mode_ == Mode::Escape &&
-      modes_.sees_newer_escape(escape_step_, view.robot_id)) {
-    mode_ = Mode::Follow;  // the hand-off it did not see happen
+  if (params_.rules.newest_escape_leads && mode_before == Mode::Escape) {
+    // the newest alarm leads: the hand-off it did not see happen, and no
+    // hand-off to robots that turned Escape at the same step as it did but
+    // have a higher id (else all of them hand over to each other at once)
+    mode_ = modes_.sees_newer_escape(escape_step_, view.robot_id) ? Mode::Follow : Mode::Escape;
   }
   const std::int32_t index_before = hierarchy_;
   hierarchy_ = hierarchy_index(mode_, view.robots, hierarchy_);
@@ -155,6 +157,9 @@ Eigen::Vector2d BinnController::safe_ground_force(const SensorView& view, Neural
   g.clear_input();
   std::vector<SensedThreat> dangers = modes_.memory().threats();
   if (params_.rules.flee_flight_origin && flight_origin_) dangers.push_back(*flight_origin_);
+  if (params_.rules.flee_alarm_places) {
+    dangers.insert(dangers.end(), modes_.alarm_places().begin(), modes_.alarm_places().end());
+  }
   safe_.update(map, view.arena, dangers,
                SafeGroundParams{escape_distance(), f.safe_ground_wall_margin, f.safe_ground_reach_fraction});
   for (const Cell& c : safe_.cells()) g.set_input(c.ix, c.iy, E);

@@ -1,9 +1,15 @@
 #include "shoal/agent/mode_observer.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace shoal::agent {
 
 ModeObserver::ModeObserver(double sensing_range, double merge_distance, bool new_threat_in_range_only)
-    : memory_(merge_distance), appearance_(sensing_range, merge_distance), in_range_only_(new_threat_in_range_only) {}
+    : memory_(merge_distance),
+      appearance_(sensing_range, merge_distance),
+      in_range_only_(new_threat_in_range_only),
+      merge_distance_(merge_distance) {}
 
 ModeInputs ModeObserver::observe(const SensorView& view) {
   ModeInputs in;
@@ -25,6 +31,10 @@ ModeInputs ModeObserver::observe(const SensorView& view) {
     const auto before = last_seen_modes_.find(r.id);
     if (before != last_seen_modes_.end() && before->second == Mode::Follow && r.mode == Mode::Escape) {
       in.sees_new_escape = true;
+      const bool known = std::any_of(alarm_places_.begin(), alarm_places_.end(), [&](const SensedThreat& p) {
+        return std::hypot(p.x - r.x, p.y - r.y) <= merge_distance_;
+      });
+      if (!known) alarm_places_.push_back(SensedThreat{r.x, r.y});
     }
     seen_modes.emplace(r.id, r.mode);
   }

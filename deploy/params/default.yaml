@@ -51,3 +51,4 @@ rules:             # shoal's rules: every one is false in the paper's method (de
   flee_flight_origin: true       # an Escape robot keeps its escape distance from where it joined the escape
   escape_keeps_distance: true    # an Escape robot keeps R_d from other Escape robots
   newest_escape_leads: true      # an Escape robot hands over to one it sees turned Escape after it did
+  flee_alarm_places: true        # an Escape robot keeps its distance from where it saw neighbours turn Escape

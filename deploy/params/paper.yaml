@@ -26,3 +26,4 @@ rules:
   flee_flight_origin: false
   escape_keeps_distance: false
   newest_escape_leads: false
+  flee_alarm_places: false

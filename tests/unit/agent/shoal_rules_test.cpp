@@ -284,6 +284,61 @@ TEST(NewestEscapeLeads, GivenTheRobotItFollowedBeforeItTurnedEscape_WhenSeenAgai
             Mode::Escape);
 }
 
+TEST(NewestEscapeLeads, GivenTwoFollowersTurningEscapeAtTheSameStep_WhenTheyThenSeeEachOther_ThenOnlyTheHigherIdHandsOver) {
+  // each sees the other's Follow -> Escape switch (the paper's hand-off
+  // signal): without the rule both hand over and the swarm has no leader
+  for (const bool rule : {false, true}) {
+    AgentParams p;
+    p.rules.newest_escape_leads = rule;
+    p.rules.handoff_needs_no_threat = true;
+    for (const std::uint32_t id : {2u, 5u}) {
+      const std::uint32_t other = id == 2 ? 5 : 2;
+      BinnController c(p, RatioRule::Neurodynamic);
+      c.step(SensorViewBuilder().id(id).step(0).at(20.5, 20.5).robot(9, 24.5, 20.5, Mode::Escape, 1).robot(other, 22.5, 22.5, Mode::Follow, 2).build());
+      // a threat appears within range of both, then goes out of range of both
+      EXPECT_EQ(c.step(SensorViewBuilder().id(id).step(1).at(20.5, 20.5).robot(other, 22.5, 22.5, Mode::Follow, 2).threat(13.0, 20.5).build()).mode,
+                Mode::Escape);
+      const auto cmd = c.step(SensorViewBuilder().id(id).step(2).at(20.5, 20.5).robot(other, 22.5, 22.5, Mode::Escape, 1).build());
+      const bool hands_over = rule ? id == 5 : true;
+      EXPECT_EQ(cmd.mode, hands_over ? Mode::Follow : Mode::Escape) << "rule " << rule << " id " << id;
+    }
+  }
+}
+
+// ---- flee_alarm_places --------------------------------------------------------------------
+
+TEST(FleeAlarmPlaces, GivenANeighbourSeenTurningEscape_WhenObserved_ThenWhereItTurnedIsAnAlarmPlace) {
+  ModeObserver obs(8.0, 1.0, true);
+  obs.observe(SensorViewBuilder().step(3).at(10.0, 10.0).robot(2, 14.0, 10.0, Mode::Follow, 2).robot(4, 10.0, 15.0, Mode::Escape, 1).build());
+  EXPECT_TRUE(obs.alarm_places().empty());  // robot 4 was already escaping: no switch seen
+  obs.observe(SensorViewBuilder().step(4).at(10.0, 10.0).robot(2, 14.0, 10.5, Mode::Escape, 1).robot(4, 10.0, 15.0, Mode::Escape, 1).build());
+  ASSERT_EQ(obs.alarm_places().size(), 1u);
+  EXPECT_DOUBLE_EQ(obs.alarm_places()[0].x, 14.0);
+  EXPECT_DOUBLE_EQ(obs.alarm_places()[0].y, 10.5);
+  // the same robot turning again half a metre away is the same place
+  obs.observe(SensorViewBuilder().step(5).at(10.0, 10.0).robot(2, 14.0, 11.0, Mode::Follow, 2).build());
+  obs.observe(SensorViewBuilder().step(6).at(10.0, 10.0).robot(2, 14.2, 11.0, Mode::Escape, 1).build());
+  EXPECT_EQ(obs.alarm_places().size(), 1u);
+}
+
+TEST(FleeAlarmPlaces, GivenAFollowerThatSawAnAlarmAndLaterTurnsEscape_WhenTheRuleIsOn_ThenTheAlarmPlaceIsNoSafeGround) {
+  for (const bool rule : {false, true}) {
+    AgentParams p;
+    p.rules.escape_to_safe_ground = true;
+    p.rules.flee_flight_origin = false;
+    p.rules.flee_alarm_places = rule;
+    BinnController c(p, RatioRule::Neurodynamic);
+    // following robot 2; robot 3 beside it turns Escape at (60.5, 45.5) on a threat it never senses
+    c.step(SensorViewBuilder().step(0).at(60.5, 40.5).robot(2, 62.5, 40.5, Mode::Escape, 1).robot(3, 60.5, 45.5, Mode::Follow, 2).build());
+    c.step(SensorViewBuilder().step(1).at(60.5, 40.5).robot(2, 62.5, 40.5, Mode::Escape, 1).robot(3, 60.5, 45.5, Mode::Escape, 1).build());
+    // later, far from there, a threat appears beside it
+    c.step(SensorViewBuilder().step(2).at(24.5, 40.5).build());
+    EXPECT_EQ(c.step(SensorViewBuilder().step(3).at(24.5, 40.5).threat(20.0, 40.5).build()).mode, Mode::Escape);
+    EXPECT_EQ(c.safe_ground().contains(60.0, 48.0), !rule) << rule;
+    EXPECT_TRUE(c.safe_ground().contains(60.0, 10.0)) << rule;  // 35 m from both
+  }
+}
+
 // ---- flee_flight_origin -------------------------------------------------------------------
 
 TEST(FleeFlightOrigin, GivenAFollowerThatTurnsEscapeOnANewThreat_WhenTheRuleIsOn_ThenWhereItJoinedIsNoSafeGround) {

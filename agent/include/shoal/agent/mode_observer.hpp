@@ -31,6 +31,11 @@ class ModeObserver {
   /// a lower id than `own_id` (rules.newest_escape_leads).
   bool sees_newer_escape(std::int64_t own_escape_step, std::uint32_t own_id) const;
 
+  /// Where it saw a neighbour turn Follow -> Escape: a threat that robot
+  /// sensed appearing lies within R_s of there (rules.flee_alarm_places).
+  /// Places within the merge distance of one already remembered are one.
+  const std::vector<SensedThreat>& alarm_places() const { return alarm_places_; }
+
  private:
   ThreatMemory memory_;
   ThreatAppearance appearance_;
@@ -40,6 +45,8 @@ class ModeObserver {
   /// shows the mode of the command of step k - 1.
   std::map<std::uint32_t, std::int64_t> escape_since_;
   std::vector<std::uint32_t> escape_in_view_;  ///< Escape robots of the last view
+  std::vector<SensedThreat> alarm_places_;
+  double merge_distance_;
 };
 
 }  // namespace shoal::agent

@@ -77,6 +77,12 @@ struct ShoalRules {
   /// leave the lead to the lower marker id. Without it two Escape robots
   /// that never saw each other switch both lead, and the swarm splits.
   bool newest_escape_leads = true;
+  /// rules.escape_to_safe_ground: an Escape robot keeps its escape distance
+  /// also from every place where it saw a neighbour turn Follow -> Escape
+  /// (ModeObserver::alarm_places): a threat it never sensed itself lies
+  /// within R_s of there. Without it the newest Escape robot, which knows
+  /// only the threat it sensed, led its swarm back beside the older ones.
+  bool flee_alarm_places = true;
 
   /// Every rule off: the paper's method as written.
   static ShoalRules none();
@@ -105,6 +111,7 @@ inline constexpr RuleSwitch kRuleSwitches[] = {
     {"flee_flight_origin", &ShoalRules::flee_flight_origin},
     {"escape_keeps_distance", &ShoalRules::escape_keeps_distance},
     {"newest_escape_leads", &ShoalRules::newest_escape_leads},
+    {"flee_alarm_places", &ShoalRules::flee_alarm_places},
 };
 
 inline ShoalRules ShoalRules::none() {
