@@ -17,6 +17,7 @@ add_library(shoal_agent
   src/speed_law.cpp
   src/controller.cpp
   src/params_io.cpp
+  src/param_overrides.cpp
   src/baseline_params.cpp
   src/neighbour_motion.cpp
   src/novak_controller.cpp

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "shoal/agent/param_overrides.hpp"
 #include "shoal/agent/params_io.hpp"
 #include "shoal/cli/usage.hpp"
 #include "shoal/observer/run_writer.hpp"
@@ -19,11 +20,16 @@
 int main(int argc, char** argv) {
   CLI::App app{"shoal-sim: run a scenario with world and controllers in one process (lock-step)"};
   std::string scenario_file, params_file, method_name = "shoal", out_dir, log_level = "info";
+  std::vector<std::string> sets;
   int debug_every = 0;
   bool brute_force = false, quiet = false, no_pictures = false;
   app.add_option("--scenario", scenario_file, "scenario YAML")->required()->check(CLI::ExistingFile);
   app.add_option("--params", params_file, "agent parameters YAML (default: built-in defaults)")->check(CLI::ExistingFile);
   app.add_option("--method", method_name, std::string("controller method: ") + std::string(shoal::agent::method_names()));
+  app.add_option("--set", sets,
+                 "override one parameter, KEY=VALUE with the keys of a params file (binn.A=5, max_speed=1.2, "
+                 "rules.NAME=false); repeatable, applied after --params")
+      ->allow_extra_args(false);
   app.add_option("--out", out_dir, "run directory to write")->required();
   app.add_option("--debug-every", debug_every, "record every robot's BINN landscape every K steps (0: never)")
       ->check(CLI::NonNegativeNumber);
@@ -45,7 +51,19 @@ int main(int argc, char** argv) {
   shoal::agent::AgentParams params;
   try {
     scenario = shoal::world::load_scenario(scenario_file);
-    params = shoal::agent::load_method_params(*method, params_file);
+    const auto loaded = shoal::agent::load_method_params(*method, params_file);
+    const auto overrides = shoal::agent::parse_overrides(sets);
+    params = shoal::agent::apply_overrides(loaded, overrides);
+    // --method paper has none of shoal's rules: a --set must not switch one on
+    if (const auto why = shoal::agent::method_params_conflict(*method, params); !why.empty()) {
+      std::string culprit = shoal::agent::overrides_label(overrides);
+      for (const auto& o : overrides) {
+        if (!shoal::agent::method_params_conflict(*method, shoal::agent::apply_overrides(loaded, {o})).empty()) {
+          culprit = o.key + "=" + o.value;
+        }
+      }
+      throw shoal::agent::ParamsError("--set " + culprit + ": --method " + method_name + ": " + why);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shoal-sim: %s\n", e.what());
     return 2;

@@ -6,7 +6,6 @@ add_library(shoal_study_core STATIC
   case_generator.cpp
   case_validity.cpp
   layout_families.cpp
-  param_overrides.cpp
   run_row.cpp
   aggregate.cpp
   run_plan.cpp

@@ -49,7 +49,7 @@ Base resolve_base(const CalibrateCommandOptions& opt) {
   // each method starts from its own defaults: the paper's method from the paper as written
   b.params = agent::load_method_params(b.method, opt.base_params_file);
   const std::vector<std::string>& sets = opt.sets;
-  b.params = apply_overrides(b.params, parse_overrides(sets));
+  b.params = agent::apply_overrides(b.params, agent::parse_overrides(sets));
   if (const auto why = agent::method_params_conflict(b.method, b.params); !why.empty()) throw InputError(why);
   if (!opt.base_params_file.empty()) b.text = "--base-params " + opt.base_params_file;
   for (const auto& s : sets) {
@@ -106,8 +106,8 @@ class TuningObjective {
     e.box = u;
     e.setting = decode(space_, u);
     const auto overrides = setting_overrides(space_, e.setting);
-    const agent::AgentParams params = apply_overrides(base_.params, overrides);
-    e.overrides = overrides_label(overrides);
+    const agent::AgentParams params = agent::apply_overrides(base_.params, overrides);
+    e.overrides = agent::overrides_label(overrides);
     e.params_sha256 = agent::params_sha256(params);
     if (static_cast<std::size_t>(index) < prior_.size()) {
       const Evaluation& p = prior_[static_cast<std::size_t>(index)];
@@ -347,7 +347,7 @@ int calibrate_command(const CalibrateCommandOptions& opt) {
   }
 
   // the best setting and the base parameters, once, on seeds the search never saw
-  const agent::AgentParams best_params = apply_overrides(base.params, setting_overrides(space, best.setting));
+  const agent::AgentParams best_params = agent::apply_overrides(base.params, setting_overrides(space, best.setting));
   std::vector<RunSpec> plan;
   for (const auto& c : evaluation) {
     plan.push_back({c, base.method, best.overrides, best_params, best.params_sha256, fs::path("evaluation/best") / c.name});

@@ -30,7 +30,7 @@ struct Evaluation {
   int index = 0;                  ///< 0, 1, ... in the order the search asked
   std::vector<double> box;        ///< the optimiser's point in [0, 1]^n
   Setting setting;                ///< decoded values, space order
-  std::string overrides;          ///< overrides_label of the setting
+  std::string overrides;          ///< agent::overrides_label of the setting
   std::string params_sha256;      ///< of the parameters run (base + setting)
   TuningScore score;
   double objective = 0.0;         ///< objective_value(score), minimised

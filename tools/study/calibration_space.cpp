@@ -106,8 +106,8 @@ std::string format_value(const Dimension& d, double v) {
   return fmt::format("{}", v);
 }
 
-std::vector<ParamOverride> setting_overrides(const std::vector<Dimension>& space, const Setting& values) {
-  std::vector<ParamOverride> out;
+std::vector<agent::ParamOverride> setting_overrides(const std::vector<Dimension>& space, const Setting& values) {
+  std::vector<agent::ParamOverride> out;
   for (std::size_t i = 0; i < space.size() && i < values.size(); ++i) {
     out.push_back({space[i].key, format_value(space[i], values[i])});
   }

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "param_overrides.hpp"
+#include "shoal/agent/param_overrides.hpp"
 #include "shoal/agent/params.hpp"
 
 namespace shoal::study {
@@ -46,7 +46,7 @@ std::vector<double> encode(const std::vector<Dimension>& space, const Setting& v
 Setting setting_of(const std::vector<Dimension>& space, const agent::AgentParams& params);
 
 /// The setting as --set overrides, e.g. binn.beta=0.25, binn.iterations=12.
-std::vector<ParamOverride> setting_overrides(const std::vector<Dimension>& space, const Setting& values);
+std::vector<agent::ParamOverride> setting_overrides(const std::vector<Dimension>& space, const Setting& values);
 
 /// One value as written in overrides and logs ("0.07", "12").
 std::string format_value(const Dimension& d, double v);

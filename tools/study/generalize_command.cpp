@@ -70,13 +70,13 @@ int generalize_command(const GeneralizeOptions& opt) {
 
     const auto base_of = method_params_from(opt.params_file);
     const agent::AgentParams base = base_of(agent::Method::Shoal);
-    const auto overrides = parse_overrides(opt.sets);
-    const auto effective = effective_overrides(base, overrides);
-    const agent::AgentParams params = apply_overrides(base, effective);
+    const auto overrides = agent::parse_overrides(opt.sets);
+    const auto effective = agent::effective_overrides(base, overrides);
+    const agent::AgentParams params = agent::apply_overrides(base, effective);
     header.params_source = opt.params_file.empty() ? "built-in defaults" : opt.params_file;
     // shoal's parameters (the paper's method runs with its own defaults, deploy/params/paper.yaml)
     header.params_sha256 = agent::params_sha256(params);
-    header.overrides = overrides_label(effective);
+    header.overrides = agent::overrides_label(effective);
     header.engine = std::string(engine_fingerprint());
     for (const auto& f : header.families) {
       add_runs(plan, generated_cases(f, opt.cases, first_seed(*set)), methods, base_of, {overrides});

@@ -27,7 +27,7 @@ struct GeneralizeHeader {
   std::vector<std::string> methods;
   std::string params_source;          ///< "built-in defaults" or the file given
   std::string params_sha256;
-  std::string overrides;              ///< overrides_label(), empty for none
+  std::string overrides;              ///< agent::overrides_label(), empty for none
   std::string engine;                 ///< engine_fingerprint()
   std::string version;                ///< shoal's version, from the runs' summaries
 };

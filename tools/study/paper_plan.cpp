@@ -10,11 +10,11 @@ namespace shoal::study {
 namespace {
 
 std::vector<SweepPoint> sweep(const agent::AgentParams& base, const std::string& key, const auto& values,
-                              std::vector<std::vector<ParamOverride>>& variants) {
+                              std::vector<std::vector<agent::ParamOverride>>& variants) {
   std::vector<SweepPoint> out;
   for (double v : values) {
-    const std::vector<ParamOverride> o{{key, fmt::format("{}", v)}};
-    out.push_back({v, overrides_label(effective_overrides(base, o))});
+    const std::vector<agent::ParamOverride> o{{key, fmt::format("{}", v)}};
+    out.push_back({v, agent::overrides_label(agent::effective_overrides(base, o))});
     variants.push_back(o);
   }
   return out;
@@ -29,7 +29,7 @@ PaperPlan make_paper_plan(const MethodParams& base_of, int cases) {
   p.base = base_of(Method::Shoal);
   const agent::AgentParams& base = p.base;
   const auto moving = generated_cases("moving", cases);
-  const std::vector<std::vector<ParamOverride>> defaults{{}};
+  const std::vector<std::vector<agent::ParamOverride>> defaults{{}};
   // Table I
   add_runs(p.runs, moving, agent::all_methods(), base_of, defaults);
   // Fig. 7
@@ -38,7 +38,7 @@ PaperPlan make_paper_plan(const MethodParams& base_of, int cases) {
              defaults);
   }
   // Tables II and III
-  std::vector<std::vector<ParamOverride>> a_variants, mu_variants, sigma_variants;
+  std::vector<std::vector<agent::ParamOverride>> a_variants, mu_variants, sigma_variants;
   p.a_points = sweep(base, "binn.A", paper::kA, a_variants);
   p.mu_points = sweep(base, "binn.mu", paper::kMu, mu_variants);
   add_runs(p.runs, moving, {Method::Shoal}, base_of, a_variants);

@@ -13,9 +13,9 @@ int run_command(const RunCommandOptions& opt) {
   std::vector<RunSpec> plan;
   try {
     const auto base_of = method_params_from(opt.params_file);
-    const auto overrides = parse_overrides(opt.sets);
+    const auto overrides = agent::parse_overrides(opt.sets);
     const auto methods = parse_methods(opt.methods);
-    for (const auto m : methods) apply_overrides(base_of(m), overrides);  // fail on a bad --set before generating anything
+    for (const auto m : methods) agent::apply_overrides(base_of(m), overrides);  // fail on a bad --set before generating anything
     for (const auto& family : opt.families) {
       add_runs(plan, generated_cases(family, opt.cases, opt.first_seed), methods, base_of, {overrides});
     }

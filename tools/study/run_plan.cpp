@@ -27,7 +27,7 @@ MethodParams method_params_from(const std::filesystem::path& params_file) {
 }
 
 void add_runs(std::vector<RunSpec>& plan, const std::vector<StudyCase>& cases, const std::vector<agent::Method>& methods,
-              const MethodParams& base_of, const std::vector<std::vector<ParamOverride>>& variants) {
+              const MethodParams& base_of, const std::vector<std::vector<agent::ParamOverride>>& variants) {
   struct Variant {
     std::string label;
     agent::AgentParams params;
@@ -37,8 +37,8 @@ void add_runs(std::vector<RunSpec>& plan, const std::vector<StudyCase>& cases, c
     std::vector<Variant> per_method;
     for (const auto m : methods) {
       const agent::AgentParams base = base_of(m);
-      const auto effective = effective_overrides(base, variant);
-      Variant v{overrides_label(effective), apply_overrides(base, effective), {}};
+      const auto effective = agent::effective_overrides(base, variant);
+      Variant v{agent::overrides_label(effective), agent::apply_overrides(base, effective), {}};
       if (const auto why = agent::method_params_conflict(m, v.params); !why.empty()) {
         throw std::invalid_argument(fmt::format("{} with {}: {}", agent::to_string(m), v.label, why));
       }

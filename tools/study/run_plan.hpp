@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "param_overrides.hpp"
+#include "shoal/agent/param_overrides.hpp"
 #include "shoal/agent/controller.hpp"
 #include "shoal/agent/params.hpp"
 
@@ -25,7 +25,7 @@ struct StudyCase {
 struct RunSpec {
   StudyCase scenario;
   agent::Method method = agent::Method::Shoal;
-  std::string overrides;     ///< overrides_label() of the effective overrides ("" for none)
+  std::string overrides;     ///< agent::overrides_label() of the effective overrides ("" for none)
   agent::AgentParams params; ///< base parameters with the overrides applied
   std::string params_sha256;
   std::filesystem::path run_dir;  ///< relative to the study directory: runs/<case>/<method>[+<overrides>]
@@ -47,7 +47,7 @@ MethodParams method_params_from(const std::filesystem::path& params_file);
 /// default run.
 /// @throws std::invalid_argument when a method's parameters do not fit it
 void add_runs(std::vector<RunSpec>& plan, const std::vector<StudyCase>& cases, const std::vector<agent::Method>& methods,
-              const MethodParams& base_of, const std::vector<std::vector<ParamOverride>>& variants);
+              const MethodParams& base_of, const std::vector<std::vector<agent::ParamOverride>>& variants);
 
 /// Writes every case of the plan to <study>/cases/<name>.yaml (unchanged files are left alone).
 void write_case_files(const std::filesystem::path& study_dir, const std::vector<RunSpec>& plan);

@@ -18,7 +18,7 @@ Evaluation sample(int index) {
   e.index = index;
   e.box = std::vector<double>(s.size(), 0.1 * (index + 1));
   e.setting = decode(s, e.box);
-  e.overrides = overrides_label(setting_overrides(s, e.setting));
+  e.overrides = agent::overrides_label(setting_overrides(s, e.setting));
   e.params_sha256 = "ab" + std::to_string(index);
   e.score = {2, 1, 41.3, 2, 1};
   e.objective = objective_value(e.score);

@@ -113,7 +113,7 @@ TEST(CalibrationSpace, GivenRandomBoxPointsWhenDecodedThenValuesAreInRangeRounde
 }
 
 TEST(CalibrationSpace, GivenThePaperAsWrittenBaseWhenEncodedThenItDecodesToItsOwnValues) {
-  const auto base = apply_overrides(agent::AgentParams{}, parse_overrides(paper_as_written_overrides()));
+  const auto base = agent::apply_overrides(agent::AgentParams{}, agent::parse_overrides(paper_as_written_overrides()));
   const auto& s = calibration_space();
   const Setting v = setting_of(s, base);
   EXPECT_DOUBLE_EQ(v[index_of("binn.beta")], base.binn.beta);
@@ -121,14 +121,14 @@ TEST(CalibrationSpace, GivenThePaperAsWrittenBaseWhenEncodedThenItDecodesToItsOw
   EXPECT_DOUBLE_EQ(v[index_of("forces.robot_obstacle_distance")], 0.0);
   EXPECT_EQ(decode(s, encode(s, v)), v);
   // and the setting's overrides give back exactly the base parameters
-  EXPECT_EQ(agent::params_sha256(apply_overrides(base, setting_overrides(s, v))), agent::params_sha256(base));
+  EXPECT_EQ(agent::params_sha256(agent::apply_overrides(base, setting_overrides(s, v))), agent::params_sha256(base));
 }
 
 TEST(CalibrationSpace, GivenTheBoxCornersWhenAppliedAsOverridesThenTheParametersValidate) {
-  const auto base = apply_overrides(agent::AgentParams{}, parse_overrides(paper_as_written_overrides()));
+  const auto base = agent::apply_overrides(agent::AgentParams{}, agent::parse_overrides(paper_as_written_overrides()));
   const auto& s = calibration_space();
   for (double corner : {0.0, 1.0}) {
-    const auto p = apply_overrides(base, setting_overrides(s, decode(s, std::vector<double>(s.size(), corner))));
+    const auto p = agent::apply_overrides(base, setting_overrides(s, decode(s, std::vector<double>(s.size(), corner))));
     EXPECT_EQ(p.binn.iterations, corner == 0.0 ? 1 : 50);
   }
 }

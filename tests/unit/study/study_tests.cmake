@@ -5,7 +5,6 @@ if(TARGET shoal_study_core)
     SOURCES
       study/aggregate_test.cpp
       study/run_row_test.cpp
-      study/param_overrides_test.cpp
       study/progress_test.cpp
       study/report_document_test.cpp
       study/layout_families_test.cpp

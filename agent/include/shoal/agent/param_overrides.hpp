@@ -7,7 +7,7 @@
 
 #include "shoal/agent/params.hpp"
 
-namespace shoal::study {
+namespace shoal::agent {
 
 struct ParamOverride {
   std::string key;    ///< "binn.A" or "max_speed"
@@ -19,14 +19,14 @@ struct ParamOverride {
 std::vector<ParamOverride> parse_overrides(const std::vector<std::string>& items);
 
 /// `base` with the overrides applied, validated like a params file.
-/// @throws shoal::agent::ParamsError for unknown keys or values out of range
-agent::AgentParams apply_overrides(const agent::AgentParams& base, const std::vector<ParamOverride>& overrides);
+/// @throws ParamsError for unknown keys or values out of range
+AgentParams apply_overrides(const AgentParams& base, const std::vector<ParamOverride>& overrides);
 
 /// The overrides that change `base` (an override equal to the base value is
 /// dropped, so runs with and without it are recognised as the same run).
-std::vector<ParamOverride> effective_overrides(const agent::AgentParams& base, const std::vector<ParamOverride>& overrides);
+std::vector<ParamOverride> effective_overrides(const AgentParams& base, const std::vector<ParamOverride>& overrides);
 
-/// "binn.A=5,binn.mu=0.5" (empty for none): the runs.csv column and the run directory suffix.
+/// "binn.A=5,binn.mu=0.5" (empty for none), e.g. shoal-study's runs.csv column and run directory suffix.
 std::string overrides_label(const std::vector<ParamOverride>& overrides);
 
-}  // namespace shoal::study
+}  // namespace shoal::agent
