@@ -359,7 +359,7 @@ int calibrate_command(const CalibrateCommandOptions& opt) {
   try {
     const auto report = execute_runs(opt.out, plan, {opt.jobs, false, opt.tty});
     for (const auto& e : report.errors) spdlog::error("{}", e);
-    if (!report.errors.empty()) throw std::runtime_error(fmt::format("{} evaluation runs failed", report.errors.size()));
+    if (!report.errors.empty()) throw std::runtime_error(fmt::format("{} evaluation runs ended in an error", report.errors.size()));
     write_file_atomic(opt.out / "evaluation" / "runs.csv", runs_csv(report.rows));
     for (const auto& r : report.rows) (r.run_dir.rfind("evaluation/best/", 0) == 0 ? best_rows : base_rows).push_back(r);
   } catch (const std::exception& e) {

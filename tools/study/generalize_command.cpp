@@ -103,10 +103,9 @@ int generalize_command(const GeneralizeOptions& opt) {
     const auto csv = opt.out / fmt::format("runs-{}.csv", to_string(header.seeds));
     write_file_atomic(csv, runs_csv(report.rows));
     for (const auto& e : report.errors) spdlog::error("{}", e);
-    fmt::print(stderr, "shoal-study: {} runs: executed {}, reused {}, failed {} ({:.1f} s); wrote {}\n", plan.size(),
-               report.executed, report.reused, report.errors.size(), report.wall_s, csv.string());
+    fmt::print(stderr, "shoal-study: {}; wrote {}\n", totals_text(plan.size(), report), csv.string());
     if (!report.errors.empty()) {
-      fmt::print(stderr, "{}: no report while runs fail; run it again to retry only those\n", kWho);
+      fmt::print(stderr, "{}: no report while runs end in an error; run it again to retry only those\n", kWho);
       return 1;
     }
     for (const auto& r : report.rows) {

@@ -28,10 +28,9 @@ int paper_command(const PaperCommandOptions& opt) {
     const auto report = execute_runs(opt.out, plan.runs, {opt.jobs, opt.fresh, opt.tty});
     write_file_atomic(opt.out / "runs.csv", runs_csv(report.rows));
     for (const auto& e : report.errors) spdlog::error("{}", e);
-    fmt::print(stderr, "shoal-study: {} runs: executed {}, reused {}, failed {} ({:.1f} s); wrote {}\n", plan.runs.size(),
-               report.executed, report.reused, report.errors.size(), report.wall_s, (opt.out / "runs.csv").string());
+    fmt::print(stderr, "shoal-study: {}; wrote {}\n", totals_text(plan.runs.size(), report), (opt.out / "runs.csv").string());
     if (!report.errors.empty()) {
-      fmt::print(stderr, "shoal-study paper: no report while runs fail; run it again to retry only those\n");
+      fmt::print(stderr, "shoal-study paper: no report while runs end in an error; run it again to retry only those\n");
       return 1;
     }
     const auto t1 = std::chrono::steady_clock::now();

@@ -32,8 +32,7 @@ int run_command(const RunCommandOptions& opt) {
     const auto report = execute_runs(opt.out, plan, {opt.jobs, opt.fresh, opt.tty});
     write_file_atomic(opt.out / "runs.csv", runs_csv(report.rows));
     for (const auto& e : report.errors) spdlog::error("{}", e);
-    fmt::print(stderr, "shoal-study: {} runs: executed {}, reused {}, failed {} ({:.1f} s); wrote {}\n", plan.size(),
-               report.executed, report.reused, report.errors.size(), report.wall_s, (opt.out / "runs.csv").string());
+    fmt::print(stderr, "shoal-study: {}; wrote {}\n", totals_text(plan.size(), report), (opt.out / "runs.csv").string());
     return report.errors.empty() ? 0 : 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "shoal-study run: {}\n", e.what());

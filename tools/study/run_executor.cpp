@@ -23,16 +23,22 @@ namespace fs = std::filesystem;
 // written after a run finished, so its absence also marks an interrupted run
 constexpr const char* kStudyMarker = "study_run.json";
 
+}  // namespace
+
 std::string outcome_text(const RunRow& r) {
-  if (r.success) return fmt::format("success, escape {:.1f} s, {:.2f} kJ", *r.escape_time_s, r.energy_kj);
+  if (r.success) return fmt::format("success, escape {:.1f} s, {:.2f} kJ", r.escape_time_s.value_or(0.0), r.energy_kj);
   std::string why;
-  if (!r.escape_time_s) why += " not escaped";
-  if (r.collisions) why += fmt::format(" {} collisions", r.collisions);
-  if (r.lost_members) why += fmt::format(" {} lost", r.lost_members);
-  return "failed:" + why;
+  auto add = [&why](const std::string& s) { why += (why.empty() ? ": " : ", ") + s; };
+  if (!r.escape_time_s) add("never escaped");
+  if (r.collisions) add(fmt::format("{} collisions", r.collisions));
+  if (r.lost_members) add(fmt::format("{} lost", r.lost_members));
+  return "no success" + why;
 }
 
-}  // namespace
+std::string totals_text(std::size_t planned, const ExecReport& report) {
+  return fmt::format("{} runs: executed {}, reused {}, errors {} ({:.1f} s)", planned, report.executed, report.reused,
+                     report.errors.size(), report.wall_s);
+}
 
 RunRow row_identity(const RunSpec& spec) {
   RunRow r;
@@ -116,7 +122,7 @@ ExecReport execute_runs(const fs::path& study_dir, const std::vector<RunSpec>& p
         progress.finished(what, outcome_text(*row));
         rows[i] = std::move(row);
       } catch (const std::exception& e) {
-        progress.finished(what, std::string("ERROR ") + e.what());
+        progress.finished(what, std::string("error: ") + e.what());
         std::lock_guard lock(errors_mutex);
         report.errors.push_back(fmt::format("{}: {}", spec.run_dir.generic_string(), e.what()));
       }

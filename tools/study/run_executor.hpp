@@ -23,10 +23,10 @@ struct ExecOptions {
 };
 
 struct ExecReport {
-  std::vector<RunRow> rows;        ///< plan order; failed runs are left out
+  std::vector<RunRow> rows;        ///< plan order; runs that ended in an error are left out
   std::size_t executed = 0;
   std::size_t reused = 0;
-  std::vector<std::string> errors; ///< "runs/<...>: what went wrong"
+  std::vector<std::string> errors; ///< runs that ended in an error (threw, wrote no summary): "runs/<...>: what went wrong"
   double wall_s = 0.0;
 };
 
@@ -36,6 +36,15 @@ std::optional<RunRow> finished_run(const std::filesystem::path& study_dir, const
 
 /// The row identity fields (family, case, method, overrides, run_dir) of `spec`.
 RunRow row_identity(const RunSpec& spec);
+
+/// How a run that completed ended, for its progress line: "success, escape
+/// 52.1 s, 4.93 kJ" or "no success: never escaped, 2 collisions, 3 lost".
+/// (A run that could not complete is an error, "error: ...", never this.)
+std::string outcome_text(const RunRow& r);
+
+/// The batch's last line after "shoal-study: ": "40 runs: executed 38, reused 2,
+/// errors 0 (12.3 s)" -- errors are runs that ended in an error, not runs without success.
+std::string totals_text(std::size_t planned, const ExecReport& report);
 
 ExecReport execute_runs(const std::filesystem::path& study_dir, const std::vector<RunSpec>& plan, const ExecOptions& opt);
 

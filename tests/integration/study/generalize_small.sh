@@ -24,7 +24,7 @@ generalize() {
 }
 
 generalize
-grep -q "8 runs: executed 8, reused 0, failed 0" "$WORK/err.txt" || shoal_fail "the first invocation did not run all 8 runs"
+grep -q "8 runs: executed 8, reused 0, errors 0" "$WORK/err.txt" || shoal_fail "the first invocation did not run all 8 runs"
 study_csv_check "$D/runs-tuning.csv" 8
 for c in clutter-100001 clutter-100002 multi-threat-100001 multi-threat-100002; do
   [[ -f $D/cases/$c.yaml ]] || shoal_fail "cases/$c.yaml missing"
@@ -72,7 +72,7 @@ shoal_pass "report: header with seed set, engine and parameter SHA; a row per fa
 
 before=$(study_digest "$D")
 generalize
-grep -q "8 runs: executed 0, reused 8, failed 0" "$WORK/err.txt" || shoal_fail "the second invocation redid runs"
+grep -q "8 runs: executed 0, reused 8, errors 0" "$WORK/err.txt" || shoal_fail "the second invocation redid runs"
 [[ $(study_digest "$D") == "$before" ]] || shoal_fail "files changed on the second invocation"
 shoal_pass "second invocation: executed 0, reused 8, every file identical"
 

@@ -23,7 +23,7 @@ mu_extra=4
 for a in 1 5 10 15 20 40; do [[ $(awk -v x="$a" -v y="$a_default" 'BEGIN{print (x==y)}') == 1 ]] && a_extra=5; done
 for m in 0.1 0.5 1 5; do [[ $(awk -v x="$m" -v y="$mu_default" 'BEGIN{print (x==y)}') == 1 ]] && mu_extra=3; done
 expected=$((K * (6 + 6 + a_extra + mu_extra) + 3))
-grep -q "$expected runs: executed $expected, reused 0, failed 0" "$WORK/err.txt" \
+grep -q "$expected runs: executed $expected, reused 0, errors 0" "$WORK/err.txt" \
   || shoal_fail "expected $expected runs executed (A=$a_default, mu=$mu_default)"
 study_csv_check "$D/runs.csv" "$expected"
 [[ $(study_csv_fields "$D/runs.csv" | head -n1) -eq 25 ]] || shoal_fail "runs.csv does not have 25 columns"
@@ -75,7 +75,7 @@ shoal_pass "report.md and a self-contained report.html with the paper's numbers"
 before=$(study_digest "$D")
 "$SHOAL_BIN/shoal-study" paper --cases $K --jobs 2 --out "$D" >"$WORK/out.txt" 2>"$WORK/err.txt" \
   || { cat "$WORK/err.txt" >&2; shoal_fail "second shoal-study paper exited with $?"; }
-grep -q "$expected runs: executed 0, reused $expected, failed 0" "$WORK/err.txt" || shoal_fail "the second invocation redid runs"
+grep -q "$expected runs: executed 0, reused $expected, errors 0" "$WORK/err.txt" || shoal_fail "the second invocation redid runs"
 after=$(study_digest "$D")
 if [[ $after != "$before" ]]; then
   diff <(echo "$before") <(echo "$after") >&2 || true

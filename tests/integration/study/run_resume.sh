@@ -18,9 +18,14 @@ run_study() {
 
 # first invocation: 2 families x 2 cases x 2 methods
 run_study
-grep -q "8 runs: executed 8, reused 0, failed 0" "$WORK/err.txt" || shoal_fail "first run did not execute all 8 runs"
+grep -q "8 runs: executed 8, reused 0, errors 0" "$WORK/err.txt" || shoal_fail "first run did not execute all 8 runs"
 grep -q "^\[8/8 100% ETA 0s\]" "$WORK/err.txt" || shoal_fail "no plain progress lines on a non-terminal stderr"
 grep -q $'\r' "$WORK/err.txt" && shoal_fail "progress bar redraws written to a non-terminal"
+# each run's line says how it ended: "success, ..." or "no success: why" (an error would be "error: ...")
+progress=$(grep '^\[[0-9]*/8 ' "$WORK/err.txt")
+[[ $(wc -l <<<"$progress") == 8 ]] || shoal_fail "$(wc -l <<<"$progress") progress lines for 8 runs"
+bad=$(grep -Ev '^\[[0-9]+/8 +[0-9]+% ETA [^]]+\] [a-z0-9-]+ [a-z-]+ binn\.A=5: (success, escape [0-9.]+ s, [0-9.]+ kJ|no success: .+)$' <<<"$progress" || true)
+[[ -z $bad ]] || shoal_fail "progress lines neither 'success, ...' nor 'no success: ...': $bad"
 study_csv_check "$D/runs.csv" 8
 header=$(head -n1 "$D/runs.csv")
 for col in family case_seed method overrides success escape_time_s energy_kj collisions lost_members \
@@ -48,7 +53,7 @@ before=$(study_digest "$D")
 touch "$WORK/marker"
 sleep 1
 run_study
-grep -q "8 runs: executed 0, reused 8, failed 0" "$WORK/err.txt" || shoal_fail "second run redid runs"
+grep -q "8 runs: executed 0, reused 8, errors 0" "$WORK/err.txt" || shoal_fail "second run redid runs"
 [[ -z $(find "$D/runs" -newer "$WORK/marker" -type f) ]] || shoal_fail "second run rewrote files in runs/"
 [[ $(study_digest "$D") == "$before" ]] || shoal_fail "outputs changed on the second run"
 shoal_pass "second invocation: executed 0, reused 8, every file identical"
@@ -60,7 +65,7 @@ sed -i 's/"params_sha256": "[0-9a-f]*"/"params_sha256": "0000"/' "$D/runs/static
 sed -i 's/"engine": "[0-9a-f]*"/"engine": "0000"/' "$D/runs/moving-002/shoal+binn.A=5/study_run.json"
 rm "$D/runs/static-001/zhao+binn.A=5/study_run.json"
 run_study
-grep -q "8 runs: executed 5, reused 3, failed 0" "$WORK/err.txt" || shoal_fail "damaged runs were not (all, only) redone"
+grep -q "8 runs: executed 5, reused 3, errors 0" "$WORK/err.txt" || shoal_fail "damaged runs were not (all, only) redone"
 [[ $(study_digest "$D") == "$before" ]] || shoal_fail "redone runs differ from the first ones"
 shoal_pass "missing, torn, other-parameter, other-engine and unmarked results redone (5), the rest reused (3), outputs identical"
 

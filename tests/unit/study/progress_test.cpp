@@ -28,7 +28,7 @@ TEST(Progress, GivenNoTerminalThenOneLinePerRunWithCountAndEta) {
   {
     Progress p(2, false, f);
     p.finished("moving-001 proposed", "success");
-    p.finished("moving-002 proposed", "failed");
+    p.finished("moving-002 proposed", "no success: never escaped");
     p.close();
   }
   std::rewind(f);
@@ -37,7 +37,7 @@ TEST(Progress, GivenNoTerminalThenOneLinePerRunWithCountAndEta) {
   while (std::fgets(buf, sizeof buf, f)) text += buf;
   std::fclose(f);
   EXPECT_NE(text.find("[1/2  50% ETA"), std::string::npos) << text;
-  EXPECT_NE(text.find("[2/2 100% ETA 0s] moving-002 proposed: failed\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("[2/2 100% ETA 0s] moving-002 proposed: no success: never escaped\n"), std::string::npos) << text;
   EXPECT_EQ(text.find('\r'), std::string::npos);  // no bar redraws in a log
 }
 

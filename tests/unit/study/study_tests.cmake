@@ -6,6 +6,7 @@ if(TARGET shoal_study_core)
       study/aggregate_test.cpp
       study/run_row_test.cpp
       study/progress_test.cpp
+      study/run_outcome_test.cpp
       study/report_document_test.cpp
       study/layout_families_test.cpp
       study/generalize_report_test.cpp
