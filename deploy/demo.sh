@@ -18,19 +18,10 @@ export SHOAL_BIN=$build/bin
 out=$root/runs/demo-$(date +%Y%m%d-%H%M%S)
 if [[ $# -gt 0 && $1 != -* ]]; then out=$1; shift; fi
 rc=0
-# launch-local logs progress on stderr and prints summary.json on stdout; the
-# summary is shown below in one screen instead.
-"$root/deploy/launch-local.sh" "$root/deploy/scenarios/static.yaml" --out "$out" "$@" > /dev/null || rc=$?
+# launch-local logs progress on stderr and ends with the run's one-screen
+# summary on stdout (the lines shoal-sim prints, from summary.json).
+"$root/deploy/launch-local.sh" "$root/deploy/scenarios/static.yaml" --out "$out" "$@" || rc=$?
 if [[ -f $out/summary.json ]]; then
-  jq -r --arg dir "$out" '
-    "",
-    "shoal demo: \(.scenario) (\(.method)), 13 agent processes over DDS, \(.steps) lock-step steps",
-    "  success          \(if .success then "yes" else "no" end)",
-    "  escape time      \(if .escape_time_s == null then "not escaped" else "\(.escape_time_s * 10 | round / 10) s" end)",
-    "  energy           \(.energy_kj * 100 | round / 100) kJ",
-    "  collisions       \(.collisions) (robot \(.robot_collisions), obstacle \(.obstacle_collisions), wall \(.wall_contacts))",
-    "  lost members     \(.lost_members)",
-    "  min separation   \(.min_separation_m * 100 | round / 100) m, min clearance \(.min_clearance_m * 100 | round / 100) m",
-    "  run directory    \($dir)  (trajectory.svg, replay.html, trajectories.csv, events.csv, logs/)"' "$out/summary.json"
+  echo "  (in it: trajectory.svg, replay.html, trajectories.csv, events.csv, logs/)"
 fi
 exit "$rc"

@@ -19,6 +19,9 @@
 # --secure without --start-timeout: the world waits 30 s + 3 s per robot.
 # --transport udp: measured faster than Fast DDS's default SHM + UDP (bench.sh).
 #
+# It ends by printing the run's summary on stdout (success, escape time,
+# energy, collisions, lost members, ...: the lines shoal-sim prints).
+#
 # Exit code: 0 when every process exited 0, 130 when interrupted, 2 on bad
 # arguments, 1 otherwise.
 set -uo pipefail
@@ -284,8 +287,10 @@ trap - INT TERM
 failed=()
 for name in "${!rc_of[@]}"; do ((rc_of[$name] == 0)) || failed+=("$name=${rc_of[$name]}"); done
 shoal_log "run took $((SECONDS - began)) s; run directory $out"
+# The run's summary on stdout, the lines shoal-sim prints at its end (one
+# formatter, in the observer: summary.json read back).
 if [[ -f $out/summary.json ]]; then
-  cat "$out/summary.json"
+  "$SHOAL_BIN/shoal-observer" --out "$out" --print-summary || shoal_log "no summary: $out/summary.json is unreadable"
 fi
 if ((interrupted)); then
   exit 130

@@ -2,6 +2,7 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/assets/assets.cmake)  # shoal::observer_assets: the embedded replay template
 add_library(shoal_observer
   src/metrics.cpp
+  src/summary_text.cpp
   src/sensing_groups.cpp
   src/run_writer.cpp
   src/pictures.cpp

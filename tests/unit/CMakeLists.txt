@@ -49,6 +49,7 @@ shoal_unit_test(shoal_observer_tests
   SOURCES
     observer/markup_escape_test.cpp
     observer/metrics_test.cpp
+    observer/summary_text_test.cpp
     observer/run_writer_test.cpp
     observer/shoal_msgs_test.cpp
     observer/mcap_writer_test.cpp

@@ -14,6 +14,7 @@
 #include "shoal/agent/params_io.hpp"
 #include "shoal/cli/usage.hpp"
 #include "shoal/observer/run_writer.hpp"
+#include "shoal/observer/summary_text.hpp"
 #include "shoal/world/scenario_loader.hpp"
 #include "sim_runner.hpp"
 
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
     const auto result = shoal::tools::run_simulation(scenario, params, opt, out_dir);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!quiet) {
-      std::printf("%s", shoal::tools::format_summary(result.summary, out_dir).c_str());
+      std::printf("%s", shoal::observer::format_summary(result.summary, out_dir).c_str());
       std::printf("  wall time        %.2f s (%.0f robot-steps/s)\n", wall,
                   static_cast<double>(result.summary.steps) * static_cast<double>(scenario.robots.size()) / wall);
     }

@@ -47,18 +47,4 @@ SimResult run_simulation(const world::Scenario& scenario, const agent::AgentPara
   return SimResult{out.finish(w.finish_reason(), true, opt.pictures)};
 }
 
-std::string format_summary(const observer::Summary& s, const std::filesystem::path& dir) {
-  std::string out;
-  out += fmt::format("shoal run: {} ({}), {} steps, ended by {}\n", s.scenario, s.method, s.steps, s.end_reason);
-  out += fmt::format("  success          {}\n", s.success ? "yes" : "no");
-  out += fmt::format("  escape time      {}\n", s.escape_time_s ? fmt::format("{:.1f} s", *s.escape_time_s) : "not escaped");
-  out += fmt::format("  energy           {:.2f} kJ\n", s.energy_kj);
-  out += fmt::format("  collisions       {} (robot {}, obstacle {}, wall {})\n", s.collisions, s.robot_collisions,
-                     s.obstacle_collisions, s.wall_contacts);
-  out += fmt::format("  lost members     {}\n", s.lost_members);
-  out += fmt::format("  min separation   {:.2f} m, min clearance {:.2f} m\n", s.min_separation_m, s.min_clearance_m);
-  out += fmt::format("  run directory    {}\n", dir.string());
-  return out;
-}
-
 }  // namespace shoal::tools

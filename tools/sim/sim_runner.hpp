@@ -27,7 +27,4 @@ struct SimResult {
 SimResult run_simulation(const world::Scenario& scenario, const agent::AgentParams& params, const SimOptions& opt,
                          const std::filesystem::path& out_dir);
 
-/// The one-screen summary printed by the runners.
-std::string format_summary(const observer::Summary& s, const std::filesystem::path& dir);
-
 }  // namespace shoal::tools
