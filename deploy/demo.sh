@@ -4,7 +4,12 @@
 # processes, a world and an observer talking over DDS. Prints a one-screen
 # summary and where the run directory is.
 #   deploy/demo.sh [RUN_DIR] [launch-local.sh options...]
+# --help (or -h) as the first argument prints this text and does nothing else.
 set -euo pipefail
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  sed -n '2,/^[^#]/{/^#/p}' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  exit 0
+fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # Only what the demo runs: its packages, and the three programs (no tests,
 # benchmarks or rigs) in a build tree of their own. deploy/test.sh installs

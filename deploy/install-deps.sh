@@ -24,9 +24,10 @@ packages=(
   nodejs
 )
 case ${1:-} in
+  -h|--help) sed -n '2,5p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
   --demo) packages=("${demo_packages[@]}") ;;
   "") ;;
-  *) echo "usage: install-deps.sh [--demo]" >&2; exit 2 ;;
+  *) echo "Usage: install-deps.sh [--demo]" >&2; exit 2 ;;
 esac
 
 missing=()

@@ -6,6 +6,7 @@
 # OUT must not exist or be empty: a bundle never keeps identities from an earlier one.
 set -euo pipefail
 die() { echo "bundle-for-host: $*" >&2; exit 2; }
+[[ ${1:-} == -h || ${1:-} == --help ]] && { sed -n '2,6p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0; }
 (($# >= 3)) || { sed -n '2,5p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 dir=$1 out=$2
 shift 2

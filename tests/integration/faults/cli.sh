@@ -6,7 +6,8 @@
 # Required options are read from each program's --help (CLI11 marks them
 # REQUIRED) and filled with values of their type for the unknown-flag case.
 # deploy/demo.sh is not run: it installs and builds first, then hands its
-# flags to launch-local.sh, which is checked here.
+# flags to launch-local.sh, which is checked here. Every deploy script's
+# --help is: exit 0, its text, nothing else done.
 set -uo pipefail
 here=$(dirname "$0")
 source "$here/../lib.sh"
@@ -74,9 +75,27 @@ launch=$SHOAL_SOURCE/deploy/launch-local.sh
 script_re='^\s*(Usage: )?\S*launch-local(\.sh)? .*\['
 expect_usage_error launch-unknown launch-local "$script_re" "--no-such-flag" "$launch" "$scenario" --no-such-flag
 expect_usage_error launch-missing launch-local "$script_re" "no scenario" "$launch" --out "$dir/none"
+# Every deploy script answers --help with its text and exit 0, and does nothing
+# else (build.sh, test.sh and demo.sh would otherwise start building).
+scripts=0
+for script in "$SHOAL_SOURCE"/deploy/*.sh "$SHOAL_SOURCE"/deploy/*/*.sh; do
+  [[ $script == */deploy/lib/* ]] && continue
+  rel=${script#"$SHOAL_SOURCE"/}
+  log=$dir/help-$(basename "$script").log
+  timeout 10 bash "$script" --help > "$log" 2>&1 < /dev/null
+  rc=$?
+  if ((rc != 0)); then
+    fail_case "$rel --help: exit $rc, expected 0: $(head -c 300 "$log")"
+  elif (($(wc -l < "$log") < 2)); then
+    fail_case "$rel --help printed no help: $(head -c 300 "$log")"
+  fi
+  scripts=$((scripts + 1))
+done
+((scripts >= 10)) || fail_case "only $scripts deploy scripts found"
+shoal_log "$scripts deploy scripts: --help checked"
 shoal_assert_no_leftovers "$domain"
 
 if ((${#failures[@]})); then
   shoal_fail "${#failures[@]} command lines not rejected properly:$(printf '\n  %s' "${failures[@]}")"
 fi
-shoal_pass "${#programs[@]} programs and launch-local.sh reject unknown flags and missing required options (usage, exit 2)"
+shoal_pass "${#programs[@]} programs and launch-local.sh reject unknown flags and missing required options (usage, exit 2); $scripts deploy scripts answer --help"

@@ -109,8 +109,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    if (app.exit(e) == 0) return 0;
-    std::fputs(usage, stderr);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // a subcommand's error: that subcommand's usage ("Usage: shoal-dds-harness world [OPTIONS]")
+    std::fprintf(stderr, "%s\n%s", e.what(), app.get_subcommands().empty() ? usage : shoal::cli::usage_text(app).c_str());
     return 2;
   }
   if (app.get_subcommands().empty() || !app.remaining().empty()) {

@@ -57,12 +57,18 @@ inline void add_standard_flags(CLI::App& app) {
 }
 
 /// The usage line, the required options (plus `also_required`, checked by the
-/// program itself) and a pointer to --help.
+/// program itself) and a pointer to --help; of the subcommand given on the
+/// command line, if any ("Usage: shoal-study run [OPTIONS]").
 inline std::string usage_text(const CLI::App& app, const std::string& also_required = "") {
-  const std::string name = std::filesystem::path(app.get_name()).filename().string();
-  std::string out = CLI::Formatter().make_usage(&app, name);
+  const CLI::App* at = &app;
+  std::string name = program_name(app.get_name());
+  while (!at->get_subcommands().empty()) {
+    at = at->get_subcommands().back();
+    name += " " + at->get_name();
+  }
+  std::string out = CLI::Formatter().make_usage(at, name);
   std::string required = also_required.empty() ? "" : " " + also_required;
-  for (const CLI::Option* o : app.get_options([](const CLI::Option* o) { return o->get_required(); })) {
+  for (const CLI::Option* o : at->get_options([](const CLI::Option* o) { return o->get_required(); })) {
     required += " " + o->get_name();
   }
   if (!required.empty()) out += "Required:" + required + "\n";
