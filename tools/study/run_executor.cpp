@@ -30,7 +30,7 @@ std::string outcome_text(const RunRow& r) {
   std::string why;
   auto add = [&why](const std::string& s) { why += (why.empty() ? ": " : ", ") + s; };
   if (!r.escape_time_s) add("never escaped");
-  if (r.collisions) add(fmt::format("{} collisions", r.collisions));
+  if (r.collisions) add(fmt::format("{} collision{}", r.collisions, r.collisions == 1 ? "" : "s"));
   if (r.lost_members) add(fmt::format("{} lost", r.lost_members));
   return "no success" + why;
 }

@@ -24,6 +24,8 @@ TEST(RunOutcome, GivenACompletedRunWithoutSuccessThenNoSuccessAndEveryReason) {
   r.escape_time_s = 40.0;
   r.lost_members = 0;
   EXPECT_EQ(outcome_text(r), "no success: 2 collisions");
+  r.collisions = 1;
+  EXPECT_EQ(outcome_text(r), "no success: 1 collision");
   EXPECT_EQ(outcome_text(r).find("fail"), std::string::npos);
   EXPECT_EQ(outcome_text(r).find("error"), std::string::npos);
 }
