@@ -21,6 +21,7 @@
 #               security bundle, and the discovery profile (written to OUT/qos-manifest.xml);
 #               shoal-manifest checks it first (file:line: field: reason, exit 2)
 #
+# The host with the observer ends by printing the run's summary on stdout (as launch-local.sh).
 # Exit code: 0 when every process exited 0, 130 when interrupted, 2 on bad arguments, 1 otherwise.
 set -uo pipefail
 
@@ -217,6 +218,10 @@ trap - INT TERM
 failed=()
 for name in "${!rc_of[@]}"; do ((rc_of[$name] == 0)) || failed+=("$name=${rc_of[$name]}"); done
 shoal_log "host $(hostname) done after $((SECONDS - began)) s"
+# The observer's host ends with the run's summary on stdout, as launch-local.sh.
+if [[ -n ${want[observer]:-} && -f $out/summary.json ]]; then
+  "$SHOAL_BIN/shoal-observer" --out "$out" --print-summary || shoal_log "no summary: $out/summary.json is unreadable"
+fi
 ((interrupted)) && exit 130
 if ((${#failed[@]})); then
   shoal_log "failed: ${failed[*]}"

@@ -170,5 +170,12 @@ done
 cmp "$work/single/trajectories.csv" "$work/h1/trajectories.csv" ||
   fail "three-host trajectories.csv differs from the single-host run's"
 pass "three-host trajectories.csv is byte-identical to the single-host lock-step run's"
+# The observer's host ended with the run's summary (the agent hosts have none to print).
+s1=$work/h1/summary.json
+grep -qxF "shoal run: $(jq -r .scenario "$s1") ($(jq -r .method "$s1")), $(jq -r .steps "$s1") steps, ended by $(jq -r .end_reason "$s1")" \
+  "$work/h1.log" || fail "host 1 did not end with the run's summary: $(tail -n 3 "$work/h1.log")"
+grep -qxF "  lost members     $(jq -r .lost_members "$s1")" "$work/h1.log" || fail "host 1's summary has no lost members line"
+grep -q "^shoal run: " "$work/h2.log" "$work/h3.log" && fail "an agent host printed a run summary"
+pass "host 1 ended with the run's summary, the agent hosts printed none"
 jq -r '"measure [\($m)]: start barrier \(.start_wait_s * 1000 | round / 1000) s, \(.steps) steps at \(.steps_per_s | round) steps/s (single host: \($s | tonumber | round) steps/s)"' \
   --arg m "$mode" --arg s "$(jq .steps_per_s "$work/single/world.json")" "$work/h1/world.json"
