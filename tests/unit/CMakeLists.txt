@@ -29,6 +29,7 @@ shoal_unit_test(shoal_agent_tests
     agent/threat_memory_test.cpp
     agent/binn_controller_test.cpp
     agent/params_io_test.cpp
+    agent/param_overrides_test.cpp
     agent/shoal_rules_test.cpp
   LIBS shoal::agent OpenSSL::Crypto)
 
@@ -48,6 +49,7 @@ shoal_unit_test(shoal_observer_tests
   SOURCES
     observer/markup_escape_test.cpp
     observer/metrics_test.cpp
+    observer/summary_text_test.cpp
     observer/run_writer_test.cpp
     observer/shoal_msgs_test.cpp
     observer/mcap_writer_test.cpp
