@@ -12,6 +12,7 @@
 #include "shoal/dds/dds_error.hpp"
 #include "shoal/dds/discovery_log.hpp"
 #include "shoal/dds/qos_profiles.hpp"
+#include "shoal/wire/type_objects.hpp"
 
 namespace shoal::dds {
 namespace {
@@ -23,12 +24,18 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 Participant::Participant(const ParticipantOptions& options)
     : name_(options.name), secure_(options.security.enabled()) {
+  // Before the participant's threads exist: they read the type objects.
+  wire::register_type_objects();
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(profiles::kParticipant, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError(std::string("QoS profile '") + profiles::kParticipant + "' is not loaded");
   }
   qos.name(options.name);
+  // Answer type lookup requests, so a DynamicTypes tool that read a writer's
+  // TypeInformation can fetch the type objects it names. Set here, not in the
+  // profile: Fast DDS 2.9.1's XML parser has no element for typelookup_config.
+  qos.wire_protocol().builtin.typelookup_config.use_server = true;
   apply_transport(options.transport, qos, options.udp_loss_percent);
   if (options.participant_id >= 0) qos.wire_protocol().participant_id = options.participant_id;
   for (const auto& [key, value] : security_properties(options.security, options.name)) {
@@ -85,6 +92,17 @@ Participant::~Participant() {
 fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type) {
   if (auto it = topics_.find(name); it != topics_.end()) return it->second;
   const std::string type_name = type.get_type_name();
+  // Announce TypeInformation (XTypes 1.3: type identifiers, objects served by
+  // type lookup), not the complete TypeObject of the pre-1.3 discovery: that
+  // one carries no dependent types, and Fast DDS 2.9.1 makes every receiving
+  // participant build a DynamicType from it for each endpoint it discovers
+  // (PDP::check_and_notify_type_discovery), on its discovery thread. Given
+  // explicitly, so no endpoint creation reads the factory (see type_objects.cpp).
+  type->auto_fill_type_object(false);
+  type->auto_fill_type_information(false);
+  if (const auto* info = wire::type_information(type_name)) {
+    type->type_information(eprosima::fastdds::dds::xtypes::TypeInformation(*info));
+  }
   if (!participant_->find_type(type_name).empty()) {
     // already registered by another topic of the same type
   } else if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
