@@ -15,3 +15,4 @@ shoal_shell_test(dds_lost_agent dds/lost_agent.sh LABELS dds TIMEOUT 180)
 shoal_shell_test(dds_late_observer dds/late_observer.sh LABELS dds TIMEOUT 180)
 
 shoal_shell_test(dds_cleanup_on_failure dds/cleanup_on_failure.sh LABELS dds TIMEOUT 180)
+shoal_shell_test(dds_dynamic_types dds/dynamic_types.sh LABELS dds TIMEOUT 180)

@@ -4,7 +4,8 @@
 // DynamicPubSubType and prints every decoded sample as one JSON line:
 //   {"topic": ..., "type": ..., "type_objects": N, "members": [...]}  once per topic
 //   {"topic": ..., "sample": {...}}                    each decoded sample
-//   {"summary": {"TOPIC": {"type": ..., "samples": N}, ...}}   at the end
+//   {"summary": {"TOPIC": {"writer_seen": B, "announced_type": T, "type_resolved": B,
+//                          "samples": N}, ...}}       at the end
 // Exit 0: at least --count samples decoded on every topic; 1: not within
 // --timeout (the summary says which topic lacked a type or samples); 2: bad
 // command line.
@@ -112,7 +113,8 @@ class DynamicReader {
     Json j = Json::object();
     const auto announced = discovery_.announced();
     for (const auto& topic : topics_) {
-      Json t = {{"announced_type", nullptr}, {"type_resolved", false}, {"samples", 0}};
+      Json t = {{"writer_seen", discovery_.writer_seen(topic)}, {"announced_type", nullptr}, {"type_resolved", false},
+                {"samples", 0}};
       if (auto it = announced.find(topic); it != announced.end()) t["announced_type"] = it->second;
       for (const auto& s : subscriptions_) {
         if (s.topic == topic) t["type_resolved"] = true, t["samples"] = s.samples;

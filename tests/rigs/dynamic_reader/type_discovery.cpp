@@ -166,6 +166,11 @@ std::optional<ResolvedTopic> TypeDiscovery::next(std::chrono::steady_clock::time
   return found;
 }
 
+bool TypeDiscovery::writer_seen(const std::string& topic) const {
+  std::lock_guard lock(mutex_);
+  return offered_.count(topic) > 0;
+}
+
 std::map<std::string, std::string> TypeDiscovery::announced() const {
   std::lock_guard lock(mutex_);
   return topic_types_;

@@ -74,6 +74,8 @@ class TypeDiscovery : public eprosima::fastdds::dds::DomainParticipantListener {
   void request_missing(eprosima::fastdds::dds::DomainParticipant* participant);
   /// Wanted topics seen with a TypeInformation, and their type names.
   std::map<std::string, std::string> announced() const;
+  /// Whether a writer of `topic` was discovered (with or without type information).
+  bool writer_seen(const std::string& topic) const;
 
  private:
   /// With mutex_ held: complete type identifiers reachable from `root` that
