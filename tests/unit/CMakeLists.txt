@@ -69,6 +69,7 @@ if(SHOAL_BUILD_DDS)
       dds/agent_session_test.cpp
       dds/shoal_msgs_cdr_test.cpp
       dds/ros2_names_test.cpp
+      dds/type_objects_test.cpp
       ${PROJECT_SOURCE_DIR}/world/app/agent_inbox.cpp
       ${PROJECT_SOURCE_DIR}/world/app/agent_inbox_test.cpp
       ${PROJECT_SOURCE_DIR}/world/app/silence_watch.cpp

@@ -25,7 +25,7 @@ using eprosima::fastrtps::types::ReturnCode_t;
 Participant::Participant(const ParticipantOptions& options)
     : name_(options.name), secure_(options.security.enabled()) {
   // Before the participant's threads exist: they read the type objects.
-  wire::register_type_objects();
+  wire_types::register_type_objects();
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(profiles::kParticipant, qos) != ReturnCode_t::RETCODE_OK) {
@@ -100,7 +100,7 @@ fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type)
   // explicitly, so no endpoint creation reads the factory (see type_objects.cpp).
   type->auto_fill_type_object(false);
   type->auto_fill_type_information(false);
-  if (const auto* info = wire::type_information(type_name)) {
+  if (const auto* info = wire_types::type_information(type_name)) {
     type->type_information(eprosima::fastdds::dds::xtypes::TypeInformation(*info));
   }
   if (!participant_->find_type(type_name).empty()) {

@@ -17,7 +17,7 @@
 #include <shoal_msgs/msg/world_statePubSubTypes.h>
 #include <shoal_msgs/msg/world_stateTypeObject.h>
 
-namespace shoal::wire {
+namespace shoal::wire_types {
 namespace {
 
 namespace types = eprosima::fastrtps::types;
@@ -98,4 +98,4 @@ std::vector<std::string> described_type_names() {
   return names;
 }
 
-}  // namespace shoal::wire
+}  // namespace shoal::wire_types

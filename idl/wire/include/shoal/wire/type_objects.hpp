@@ -10,7 +10,7 @@
 
 #include <fastrtps/types/TypeObject.h>
 
-namespace shoal::wire {
+namespace shoal::wire_types {
 
 /// Registers the type objects in Fast DDS's process-wide TypeObjectFactory,
 /// under fastddsgen's names and under the DDS type names the topics use
@@ -28,4 +28,4 @@ const eprosima::fastrtps::types::TypeInformation* type_information(const std::st
 /// The DDS type names of the topic types register_type_objects() covers.
 std::vector<std::string> described_type_names();
 
-}  // namespace shoal::wire
+}  // namespace shoal::wire_types
