@@ -63,6 +63,9 @@ add_library(shoal::contract_wire ALIAS shoal_contract_wire)
 # SYSTEM: generated code is not ours to keep warning-free.
 target_include_directories(shoal_contract_wire SYSTEM PUBLIC ${shoal_wire_gen_root})
 target_include_directories(shoal_contract_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/wire/include)
+# Ours, unlike the generated sources: held to the project's warnings.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/wire/src/type_objects.cpp PROPERTIES
+  COMPILE_OPTIONS "-Wall;-Wextra;-Wpedantic")
 target_link_libraries(shoal_contract_wire PUBLIC fastrtps fastcdr)
 target_compile_features(shoal_contract_wire PUBLIC cxx_std_20)
 set_target_properties(shoal_contract_wire PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Self-describing types: during a 13-agent lock-step run, shoal-dynamic-reader,
+# Self-describing types: during a 13-agent run, shoal-dynamic-reader,
 # which has no compiled shoal types, learns the types of
 # rt/shoal/agent_1/sensor and rt/shoal/world/state from discovery
 # (TypeInformation, then the type lookup service), subscribes and decodes
@@ -31,8 +31,10 @@ control=$!
 probe=$!
 shoal_track "$reader" "$control" "$probe"
 
+# Real time at 4x keeps the world on the domain for about 12 s: a lock-step run
+# can be over (about 2 s) before a loaded machine has finished discovery.
 "$SHOAL_SOURCE/deploy/launch-local.sh" "$scenario" --out "$dir/run" --domain "$domain" --bin "$SHOAL_BIN" \
-  > "$dir/launch.log" 2>&1 &
+  --realtime --rate 4 > "$dir/launch.log" 2>&1 &
 launcher=$!
 shoal_track "$launcher"
 shoal_track_pidfile "$dir/run/logs/pids"

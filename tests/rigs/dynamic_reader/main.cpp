@@ -191,9 +191,10 @@ int run(int argc, char** argv) {
   long count = 3;
   double timeout_s = 60.0;
   app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
-  app.add_option("--topic", topics, "DDS topic to decode (repeat for more)")->capture_default_str();
+  app.add_option("--topic", topics, "DDS topic to decode (repeat for more; replaces the defaults)")
+      ->capture_default_str();
   app.add_option("--count", count, "stop once this many samples were decoded on every topic")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1L, 1000000L))
       ->capture_default_str();
   app.add_option("--timeout", timeout_s, "give up after this many seconds")
       ->check(CLI::PositiveNumber)
