@@ -86,7 +86,13 @@ Command BinnController::step(const SensorView& view) {
   const Mode mode_before = mode_;
   mode_ = next_mode(mode_, in, params_.rules.handoff_needs_no_threat);
   if (mode_before == Mode::Align && mode_ == Mode::Follow) flight_origin_ = SensedThreat{view.self.x, view.self.y};
-  if (mode_ == Mode::Escape && mode_before != Mode::Escape) escape_step_ = view.step;
+  if (mode_ == Mode::Escape && mode_before != Mode::Escape) {
+    escape_step_ = view.step;
+    escape_course_.reset();
+    if (mode_before == Mode::Follow && towards_followed_) {
+      escape_course_ = Course{Eigen::Vector2d(view.self.x, view.self.y), *towards_followed_};
+    }
+  }
   if (params_.rules.newest_escape_leads && mode_before == Mode::Escape) {
     // the newest alarm leads: the hand-off it did not see happen, and no
     // hand-off to robots that turned Escape at the same step as it did but
@@ -162,7 +168,13 @@ Eigen::Vector2d BinnController::safe_ground_force(const SensorView& view, Neural
   }
   safe_.update(map, view.arena, dangers,
                SafeGroundParams{escape_distance(), f.safe_ground_wall_margin, f.safe_ground_reach_fraction});
-  for (const Cell& c : safe_.cells()) g.set_input(c.ix, c.iy, E);
+  // (rules.escape_towards_leader: only the safe ground on its course, if any)
+  const bool keep_course = params_.rules.escape_towards_leader && escape_course_ &&
+                           std::any_of(safe_.cells().begin(), safe_.cells().end(),
+                                       [&](const Cell& c) { return on_course(map, c); });
+  for (const Cell& c : safe_.cells()) {
+    if (!keep_course || on_course(map, c)) g.set_input(c.ix, c.iy, E);
+  }
   stamp_border(map, -E);
   for (const auto& t : modes_.memory().threats()) map.set_point_input(t.x, t.y, -E);
   stamp_obstacles(map, view, -E);
@@ -183,6 +195,14 @@ Eigen::Vector2d BinnController::safe_ground_force(const SensorView& view, Neural
   if (!here) return force;
   trail_.step(*here);
   return force + towards(map, attraction_command(g, *here, command_rules_), view.self, f.C_R);
+}
+
+bool BinnController::on_course(const NeuralMap& map, Cell c) const {
+  const Eigen::Vector2d d = map.position(c) - escape_course_->from;
+  const double n = d.norm();
+  if (n <= 1e-12) return true;
+  constexpr double kPi = 3.14159265358979323846;
+  return d.dot(escape_course_->direction) >= n * std::cos(params_.forces.escape_course_half_angle * kPi / 180.0);
 }
 
 Eigen::Vector2d BinnController::neighbour_repulsion(const SensorView& view, int& close) {
@@ -248,6 +268,11 @@ Eigen::Vector2d BinnController::follow_force(const SensorView& view) {
   // Whom it follows (eq. 10), or the place it remembers instead (FollowerMemory).
   std::vector<SensedRobot> targets = attraction_targets(view.robots, hierarchy_, view.self.x, view.self.y);
   const std::optional<Eigen::Vector2d> place = follower_.place_to_head_for(view, targets, motion_);
+  if (!targets.empty()) {
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const auto& t : targets) mean += Eigen::Vector2d(t.x - view.self.x, t.y - view.self.y);
+    if (mean.norm() > 1e-9) towards_followed_ = mean.normalized();
+  }
 
   // Stamp the inputs.
   stamp_robot_bodies(att, view, params_.forces.robot_obstacle_distance, -E, targets);

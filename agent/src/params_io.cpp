@@ -61,6 +61,7 @@ std::vector<Field> fields(AgentParams& p) {
       {"forces.safe_ground_reach_fraction", &f.safe_ground_reach_fraction, 0, 1, true},
       {"forces.safe_ground_settle_iterations", &f.safe_ground_settle_iterations, 0, 100000},
       {"forces.escape_repulsion_weight", &f.escape_repulsion_weight, 0, 1},
+      {"forces.escape_course_half_angle", &f.escape_course_half_angle, 0, 180},
       {"adaptive.stride", &a.stride, 0, 1},
       {"adaptive.initial_alpha_A", &a.initial_alpha_A, 0, 1},
       {"adaptive.fixed_alpha_A", &a.fixed_alpha_A, 0, 1},

@@ -25,6 +25,7 @@ forces:
   safe_ground_reach_fraction: 0.9   # rules.escape_to_safe_ground: share of the farthest reachable distance (shoal)
   safe_ground_settle_iterations: 200  # rules.escape_to_safe_ground: first integration of the arena map (shoal)
   escape_repulsion_weight: 0.5      # rules.escape_keeps_distance: weight of an Escape robot's repulsion (shoal)
+  escape_course_half_angle: 30      # rules.escape_towards_leader: safe ground within this angle of where its leaders were [deg] (shoal)
 adaptive:
   stride: 0.1      # U per control step (open)
   initial_alpha_A: 0.5     # (paper)
@@ -52,3 +53,4 @@ rules:             # shoal's rules: every one is false in the paper's method (de
   escape_keeps_distance: true    # an Escape robot keeps R_d from other Escape robots
   newest_escape_leads: true      # an Escape robot hands over to one it sees turned Escape after it did
   flee_alarm_places: true        # an Escape robot keeps its distance from where it saw neighbours turn Escape
+  escape_towards_leader: true    # a follower turning Escape heads for safe ground towards the robots it followed

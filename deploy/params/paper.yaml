@@ -27,3 +27,4 @@ rules:
   escape_keeps_distance: false
   newest_escape_leads: false
   flee_alarm_places: false
+  escape_towards_leader: false

@@ -339,6 +339,37 @@ TEST(FleeAlarmPlaces, GivenAFollowerThatSawAnAlarmAndLaterTurnsEscape_WhenTheRul
   }
 }
 
+// ---- escape_towards_leader ------------------------------------------------------------------
+
+TEST(EscapeTowardsLeader, GivenAFollowerWhoseLeadersWereEast_WhenItTurnsEscape_ThenOnlySafeGroundEastIsItsTarget) {
+  // a threat in the middle of the west wall: safe ground lies both north-east
+  // and south-east of the robot; its leaders were north-east
+  for (const bool rule : {false, true}) {
+    AgentParams p;
+    p.rules.escape_to_safe_ground = true;
+    p.rules.flee_flight_origin = false;
+    p.rules.escape_towards_leader = rule;
+    BinnController c(p, RatioRule::Neurodynamic);
+    c.step(SensorViewBuilder().step(0).at(20.5, 35.5).robot(2, 24.5, 39.5, Mode::Escape, 1).build());
+    EXPECT_EQ(c.step(SensorViewBuilder().step(1).at(20.5, 35.5).threat(14.0, 35.5).build()).mode, Mode::Escape);
+    // both sides are safe ground; the rule only changes which is the target
+    EXPECT_TRUE(c.safe_ground().contains(55.0, 60.0));
+    EXPECT_TRUE(c.safe_ground().contains(55.0, 11.0));
+    Pose at{20.5, 35.5, 0.0};
+    for (int k = 2; k < 60; ++k) {
+      const auto cmd = c.step(SensorViewBuilder().step(k).at(at.x, at.y).threat(14.0, 35.5).build());
+      at.x += 0.1 * cmd.speed * std::cos(cmd.heading);
+      at.y += 0.1 * cmd.speed * std::sin(cmd.heading);
+    }
+    if (rule) {
+      EXPECT_GT(at.y, 35.5 + 0.5 * (at.x - 20.5)) << "north-east, towards its leaders: " << at.x << ", " << at.y;
+    } else {
+      EXPECT_LT(at.y, 35.5) << "without the rule, the nearer safe ground (south-east here): " << at.x << ", " << at.y;
+    }
+    EXPECT_GT(at.x, 20.5) << rule;
+  }
+}
+
 // ---- flee_flight_origin -------------------------------------------------------------------
 
 TEST(FleeFlightOrigin, GivenAFollowerThatTurnsEscapeOnANewThreat_WhenTheRuleIsOn_ThenWhereItJoinedIsNoSafeGround) {

@@ -63,6 +63,8 @@ class BinnController final : public Controller {
   /// sum over Escape robots within R_d of eq. (15)'s f_R on the repulsion map
   /// (its inputs stamped here); `close` gets their number.
   Eigen::Vector2d neighbour_repulsion(const SensorView& view, int& close);
+  /// Whether cell c lies within the escape course's cone (rules.escape_towards_leader).
+  bool on_course(const NeuralMap& map, Cell c) const;
   /// sum [x_l]- of eq. (25) around the robot's cell (rules.inhibition_without_bodies:
   /// on a map of the obstacles and walls alone).
   double obstacle_inhibition(const SensorView& view, const NeuralMap& attraction, Cell here);
@@ -84,6 +86,9 @@ class BinnController final : public Controller {
   std::unordered_set<std::uint32_t> seen_ids_; ///< every robot it has seen (rules.escape_distance_grows)
   std::optional<SensedThreat> flight_origin_;  ///< where it joined the escape (rules.flee_flight_origin)
   std::int64_t escape_step_ = 0;               ///< the step it last turned Escape (rules.newest_escape_leads)
+  std::optional<Eigen::Vector2d> towards_followed_;  ///< unit direction to the robots it last followed
+  struct Course { Eigen::Vector2d from, direction; };
+  std::optional<Course> escape_course_;        ///< rules.escape_towards_leader: set when it turns Escape from Follow
   std::optional<NeuralMap> arena_map_;         ///< Escape robot's map (lazily created)
   bool arena_settled_ = false;                 ///< safe ground: the arena map had its first long integration
   std::optional<NeuralMap> attraction_map_;    ///< Follow robot's local maps

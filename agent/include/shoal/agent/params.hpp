@@ -38,6 +38,7 @@ struct ForceParams {
   double safe_ground_reach_fraction = 0.9; ///< rules.escape_to_safe_ground: share of the farthest reachable distance when d_s is out of reach (shoal)
   int safe_ground_settle_iterations = 200; ///< rules.escape_to_safe_ground: extra integration steps of the arena map on the first Escape step (shoal)
   double escape_repulsion_weight = 0.5;    ///< rules.escape_keeps_distance: weight of an Escape robot's repulsion from close neighbours (shoal)
+  double escape_course_half_angle = 30.0;  ///< rules.escape_towards_leader: safe ground within this angle of where its leaders were [deg] (shoal)
 };
 
 /// Self-adaptive ratio, eq. (25) and Algorithm 1.

@@ -83,6 +83,12 @@ struct ShoalRules {
   /// within R_s of there. Without it the newest Escape robot, which knows
   /// only the threat it sensed, led its swarm back beside the older ones.
   bool flee_alarm_places = true;
+  /// rules.escape_to_safe_ground: a follower that turns Escape heads for the
+  /// safe ground that lies within forces.escape_course_half_angle of the
+  /// direction in which it last saw the robots it followed (up its swarm's
+  /// hierarchy, towards the older Escape robot), where there is any: on its
+  /// way it meets the older Escape robot, which then hands over.
+  bool escape_towards_leader = true;
 
   /// Every rule off: the paper's method as written.
   static ShoalRules none();
@@ -112,6 +118,7 @@ inline constexpr RuleSwitch kRuleSwitches[] = {
     {"escape_keeps_distance", &ShoalRules::escape_keeps_distance},
     {"newest_escape_leads", &ShoalRules::newest_escape_leads},
     {"flee_alarm_places", &ShoalRules::flee_alarm_places},
+    {"escape_towards_leader", &ShoalRules::escape_towards_leader},
 };
 
 inline ShoalRules ShoalRules::none() {
