@@ -16,7 +16,9 @@ add_library(shoal_agent
   src/safe_ground.cpp
   src/speed_law.cpp
   src/controller.cpp
+  src/param_registry.cpp
   src/params_io.cpp
+  src/params_docs.cpp
   src/baseline_params.cpp
   src/neighbour_motion.cpp
   src/novak_controller.cpp

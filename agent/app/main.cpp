@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "agent_node.hpp"
+#include "shoal/agent/params_docs.hpp"
 #include "shoal/agent/params_io.hpp"
 #include "shoal/contract/topics.hpp"
 #include "shoal/dds/common_options.hpp"
@@ -30,7 +31,8 @@ int run(int argc, char** argv) {
   int debug_every = 10;
   std::string record_views;
   bool print_params = false;
-  app.add_option("--id", id, "robot id (as in the scenario); required unless --print-params");
+  bool print_params_markdown = false;
+  app.add_option("--id", id, "robot id (as in the scenario); required unless --print-params[-markdown]");
   app.add_option("--params", params_file, "algorithm parameters (YAML); defaults when absent")
       ->check(CLI::ExistingFile);
   app.add_option("--method", method_name, std::string("controller: ") + std::string(agent::method_names()))
@@ -40,7 +42,10 @@ int run(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--record-views", record_views, "write every received view to this CSV file");
-  app.add_flag("--print-params", print_params, "print the effective parameters (canonical YAML) and exit");
+  app.add_flag("--print-params", print_params,
+               "print the effective parameters as commented YAML and exit (without --params: deploy/params/default.yaml)");
+  app.add_flag("--print-params-markdown", print_params_markdown,
+               "print the parameter reference (docs/parameters.md) with the effective values and exit");
   double start_timeout_s = agent_app::AgentConfig{}.start_timeout_s;
   app.add_option("--start-timeout", start_timeout_s,
                  "seconds to wait for the first view before giving up (exit 1); 0: wait forever")
@@ -66,11 +71,15 @@ int run(int argc, char** argv) {
     return dds::kExitUsage;
   }
   if (print_params) {
-    std::cout << agent::to_canonical_yaml(config.params);
+    std::cout << agent::to_commented_yaml(config.params);
+    return dds::kExitOk;
+  }
+  if (print_params_markdown) {
+    std::cout << agent::params_markdown(config.params);
     return dds::kExitOk;
   }
   if (app.count("--id") == 0) {
-    std::cerr << "--id is required (unless --print-params)\n" << dds::usage_text(app, "--id");
+    std::cerr << "--id is required (unless --print-params or --print-params-markdown)\n" << dds::usage_text(app, "--id");
     return dds::kExitUsage;
   }
   config.id = id;

@@ -15,99 +15,11 @@
 
 #include <fmt/format.h>
 
+#include "shoal/agent/param_registry.hpp"
 #include "shoal/contract/input_text.hpp"
 
 namespace shoal::agent {
 namespace {
-
-// One parameter: its YAML path, where it lives, and its allowed range.
-struct Field {
-  std::string path;  // "group.key" or "key"
-  std::variant<double*, int*, bool*, AlignBehaviour*> target;
-  double lo, hi;      // allowed range (inclusive unless open_lo/open_hi)
-  bool open_lo = false;
-  bool open_hi = false;
-  bool odd = false;   // ints that must be odd
-};
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::vector<Field> fields(AgentParams& p) {
-  auto& b = p.binn;
-  auto& f = p.forces;
-  auto& a = p.adaptive;
-  auto& n = p.novak;
-  auto& g = p.berlinger;
-  std::vector<Field> out{
-      {"binn.A", &b.A, 0, kInf, true},
-      {"binn.B", &b.B, 0, kInf, true},
-      {"binn.D", &b.D, 0, kInf, true},
-      {"binn.mu", &b.mu, 0, kInf, true},
-      {"binn.beta", &b.beta, 0, 1},
-      {"binn.sigma", &b.sigma, -kInf, 0},
-      {"binn.E", &b.E, 0, kInf, true},
-      {"binn.cell_size", &b.cell_size, 0, kInf, true},
-      {"binn.r0", &b.r0, 0, kInf, true},
-      {"binn.dt", &b.dt, 0, 10, true},
-      {"binn.iterations", &b.iterations, 1, 10000},
-      {"binn.local_size", &b.local_size, 3, 401, false, false, true},
-      {"forces.C_A", &f.C_A, 0, kInf, true},
-      {"forces.C_R", &f.C_R, 0, kInf, true},
-      {"forces.desired_distance", &f.desired_distance, 0, kInf, true},
-      {"forces.safe_distance", &f.safe_distance, 0, kInf, true},
-      {"forces.robot_obstacle_distance", &f.robot_obstacle_distance, 0, kInf},
-      {"forces.escape_distance_per_robot", &f.escape_distance_per_robot, 0, kInf},
-      {"forces.safe_ground_wall_margin", &f.safe_ground_wall_margin, 0, kInf},
-      {"forces.safe_ground_reach_fraction", &f.safe_ground_reach_fraction, 0, 1, true},
-      {"forces.safe_ground_settle_iterations", &f.safe_ground_settle_iterations, 0, 100000},
-      {"forces.escape_repulsion_weight", &f.escape_repulsion_weight, 0, 1},
-      {"adaptive.stride", &a.stride, 0, 1},
-      {"adaptive.initial_alpha_A", &a.initial_alpha_A, 0, 1},
-      {"adaptive.fixed_alpha_A", &a.fixed_alpha_A, 0, 1},
-      {"adaptive.average_over", &a.average_over, 0, 10000},
-      {"max_speed", &p.max_speed, 0, kInf, true},
-      {"sensing_range", &p.sensing_range, 0, kInf, true},
-      {"align", &p.align, 0, 0},
-      {"threat_memory_merge", &p.threat_memory_merge, 0, kInf},
-      // baselines (ranges and cross-field rules also in baseline_params.cpp)
-      {"novak.cohesion_gain", &n.cohesion_gain, 0, kInf},
-      {"novak.separation_gain", &n.separation_gain, 0, kInf},
-      {"novak.alignment_gain", &n.alignment_gain, 0, kInf},
-      {"novak.repulsion_gain", &n.repulsion_gain, 0, kInf},
-      {"novak.repulsion_range", &n.repulsion_range, 0, kInf, true},
-      {"novak.passive_aligns_with_escaping_only", &n.passive_aligns_with_escaping_only, 0, 0},
-      {"novak.track_timeout_s", &n.track_timeout_s, 0, kInf, true},
-      {"berlinger.escape_angle_deg", &g.escape_angle_deg, 0, 180, true},
-      {"berlinger.require_threat_behind", &g.require_threat_behind, 0, 0},
-      {"berlinger.escape_until_safe_distance", &g.escape_until_safe_distance, 0, 0},
-      {"berlinger.threat_lost_timeout_s", &g.threat_lost_timeout_s, 0, kInf, true},
-      {"berlinger.min_escape_time_s", &g.min_escape_time_s, 0, kInf},
-      {"berlinger.regroup_distance_rd", &g.regroup_distance_rd, 0, kInf, true},
-      {"berlinger.rejoin_distance_rd", &g.rejoin_distance_rd, 0, kInf, true},
-      {"berlinger.aggregation_weight", &g.aggregation_weight, 0, 1},
-      {"berlinger.lj_a", &g.lj_a, 0, kInf, true},
-      {"berlinger.lj_b", &g.lj_b, 0, kInf, true},
-      {"berlinger.lj_epsilon", &g.lj_epsilon, 0, kInf, true},
-      {"berlinger.lj_gamma", &g.lj_gamma, 0, kInf, true},
-      {"berlinger.lj_clip_ratio", &g.lj_clip_ratio, 1, kInf, true},
-      {"berlinger.caudal_base_hz", &g.caudal_base_hz, 0, kInf, true},
-      {"berlinger.caudal_gain_hz", &g.caudal_gain_hz, 0, kInf},
-      {"berlinger.caudal_max_hz", &g.caudal_max_hz, 0, kInf, true},
-      {"berlinger.caudal_range_deg", &g.caudal_range_deg, 0, 180, true},
-      {"berlinger.recruit_by_mode", &g.recruit_by_mode, 0, 0},
-      {"berlinger.escape_once_per_threat", &g.escape_once_per_threat, 0, 0},
-      {"berlinger.threat_merge_distance", &g.threat_merge_distance, 0, kInf},
-      {"berlinger.track_timeout_s", &g.track_timeout_s, 0, kInf, true},
-  };
-  // shoal's rules (shoal_rules.hpp): all false in the paper's method
-  for (const auto& s : kRuleSwitches) out.push_back({std::string("rules.") + s.name, &(p.rules.*s.member), 0, 0});
-  return out;
-}
-
-std::string range_text(const Field& f) {
-  auto num = [](double v) { return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : fmt::format("{}", v); };
-  return fmt::format("{}{}, {}{}", f.open_lo ? "(" : "[", num(f.lo), num(f.hi), f.open_hi ? ")" : "]");
-}
 
 using cli::escaped;
 using cli::key_text;
@@ -136,16 +48,17 @@ void check_keys(const YAML::Node& map, const std::string& group, std::string_vie
   }
 }
 
-void check_range(const Field& f, double v, std::string_view where) {
-  if (!std::isfinite(v)) fail(where, f.path, "must be a finite number");
-  const bool low_ok = f.open_lo ? v > f.lo : v >= f.lo;
-  const bool high_ok = f.open_hi ? v < f.hi : v <= f.hi;
-  if (!low_ok || !high_ok) fail(where, f.path, fmt::format("{} is outside {}", v, range_text(f)));
+void check_range(const ParamField& f, double v, std::string_view where) {
+  if (!std::isfinite(v)) fail(where, f.key, "must be a finite number");
+  const ParamRange& r = f.range;
+  const bool low_ok = r.open_lo ? v > r.lo : v >= r.lo;
+  const bool high_ok = r.open_hi ? v < r.hi : v <= r.hi;
+  if (!low_ok || !high_ok) fail(where, f.key, fmt::format("{} is outside {}", v, range_text(f)));
 }
 
-void read_field(const Field& f, const YAML::Node& node, std::string_view source) {
+void read_field(const ParamField& f, const YAML::Node& node, std::string_view source) {
   const std::string where = location(source, node.Mark());
-  if (!node.IsScalar()) fail(where, f.path, "must be a scalar");
+  if (!node.IsScalar()) fail(where, f.key, "must be a scalar");
   const std::string text = node.Scalar();
   std::visit(
       [&](auto* target) {
@@ -153,20 +66,20 @@ void read_field(const Field& f, const YAML::Node& node, std::string_view source)
         if constexpr (std::is_same_v<T, AlignBehaviour>) {
           if (text == "hold") *target = AlignBehaviour::Hold;
           else if (text == "separate") *target = AlignBehaviour::Separate;
-          else fail(where, f.path, fmt::format("'{}' is not one of hold, separate", escaped(text)));
+          else fail(where, f.key, fmt::format("'{}' is not one of hold, separate", escaped(text)));
         } else if constexpr (std::is_same_v<T, bool>) {
           bool v = false;
-          if (!YAML::convert<bool>::decode(node, v)) fail(where, f.path, fmt::format("'{}' is not true or false", escaped(text)));
+          if (!YAML::convert<bool>::decode(node, v)) fail(where, f.key, fmt::format("'{}' is not true or false", escaped(text)));
           *target = v;
         } else if constexpr (std::is_same_v<T, int>) {
           int v = 0;
-          if (!YAML::convert<int>::decode(node, v)) fail(where, f.path, fmt::format("'{}' is not an integer", escaped(text)));
+          if (!YAML::convert<int>::decode(node, v)) fail(where, f.key, fmt::format("'{}' is not an integer", escaped(text)));
           check_range(f, v, where);
-          if (f.odd && v % 2 == 0) fail(where, f.path, fmt::format("{} must be odd", v));
+          if (f.range.odd && v % 2 == 0) fail(where, f.key, fmt::format("{} must be odd", v));
           *target = v;
         } else {
           double v = 0;
-          if (!YAML::convert<double>::decode(node, v)) fail(where, f.path, fmt::format("'{}' is not a number", escaped(text)));
+          if (!YAML::convert<double>::decode(node, v)) fail(where, f.key, fmt::format("'{}' is not a number", escaped(text)));
           check_range(f, v, where);
           *target = v;
         }
@@ -190,15 +103,15 @@ AgentParams parse_params(std::string_view yaml_text, std::string_view source_nam
   }
   if (!root.IsMap()) fail(location(source_name, root.Mark()), "(root)", "must be a mapping of parameter groups");
   check_keys(root, "", source_name);
-  const auto all = fields(p);
-  auto find = [&](const std::string& path) -> const Field* {
+  const auto all = param_fields(p);
+  auto find = [&](const std::string& path) -> const ParamField* {
     for (const auto& f : all)
-      if (f.path == path) return &f;
+      if (f.key == path) return &f;
     return nullptr;
   };
   auto is_group = [&](const std::string& name) {
     for (const auto& f : all)
-      if (f.path.rfind(name + ".", 0) == 0) return true;
+      if (f.key.rfind(name + ".", 0) == 0) return true;
     return false;
   };
   std::map<std::string, int> line_given;  // field or group -> its line, for checks on the whole struct
@@ -211,14 +124,14 @@ AgentParams parse_params(std::string_view yaml_text, std::string_view source_nam
       check_keys(kv.second, key, source_name);
       for (const auto& inner : kv.second) {
         const std::string path = key + "." + inner.first.Scalar();
-        const Field* f = find(path);
+        const ParamField* f = find(path);
         if (f == nullptr) {
           fail(location(source_name, inner.first.Mark()), key + "." + key_text(inner.first.Scalar()), "unknown parameter");
         }
         line_given[path] = line_of(inner.first.Mark());
         read_field(*f, inner.second, source_name);
       }
-    } else if (const Field* f = find(key)) {
+    } else if (const ParamField* f = find(key)) {
       read_field(*f, kv.second, source_name);
     } else if (find("rules." + key) != nullptr) {
       fail(where, key_text(key), fmt::format("unknown parameter (shoal's rules are in the group rules: rules.{})", key_text(key)));
@@ -257,11 +170,11 @@ AgentParams paper_params() {
 
 void validate(const AgentParams& params, std::string_view source_name) {
   AgentParams p = params;
-  for (const auto& f : fields(p)) {
+  for (const auto& f : param_fields(p)) {
     if (const auto* d = std::get_if<double*>(&f.target)) check_range(f, **d, source_name);
     if (const auto* i = std::get_if<int*>(&f.target)) {
       check_range(f, **i, source_name);
-      if (f.odd && **i % 2 == 0) fail(source_name, f.path, fmt::format("{} must be odd", **i));
+      if (f.range.odd && **i % 2 == 0) fail(source_name, f.key, fmt::format("{} must be odd", **i));
     }
   }
   p.novak.validate(source_name);
@@ -278,31 +191,20 @@ std::string to_canonical_yaml(const AgentParams& params) {
   AgentParams p = params;
   std::string out = "# shoal agent parameters (canonical form)\n";
   std::string group;
-  for (const auto& f : fields(p)) {
-    const auto dot = f.path.find('.');
-    std::string key = f.path;
+  for (const auto& f : param_fields(p)) {
+    const auto dot = f.key.find('.');
+    std::string key = f.key;
     if (dot != std::string::npos) {
-      const std::string g = f.path.substr(0, dot);
+      const std::string g = f.key.substr(0, dot);
       if (g != group) {
         out += g + ":\n";
         group = g;
       }
-      key = "  " + f.path.substr(dot + 1);
+      key = "  " + f.key.substr(dot + 1);
     } else {
       group.clear();
     }
-    std::visit(
-        [&](auto* target) {
-          using T = std::remove_pointer_t<decltype(target)>;
-          if constexpr (std::is_same_v<T, AlignBehaviour>) {
-            out += fmt::format("{}: {}\n", key, *target == AlignBehaviour::Hold ? "hold" : "separate");
-          } else if constexpr (std::is_same_v<T, bool>) {
-            out += fmt::format("{}: {}\n", key, *target ? "true" : "false");
-          } else {
-            out += fmt::format("{}: {}\n", key, *target);
-          }
-        },
-        f.target);
+    out += fmt::format("{}: {}\n", key, value_text(f));
   }
   return out;
 }

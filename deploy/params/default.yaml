@@ -1,53 +1,86 @@
-# shoal agent parameters: the defaults built into shoal-agent and shoal-sim.
-# Every key is optional; see docs/algorithm.md "Parameters" for units, ranges and why
-# each value the paper leaves open was chosen.
-binn:
-  A: 15            # passive decay rate (paper)
-  B: 1             # upper bound of activity (paper)
-  D: 1             # lower bound magnitude (paper)
-  mu: 1            # lateral weight, w = mu/|kl| (paper)
-  beta: 1          # inhibitory lateral weight, g = beta*w (open)
-  sigma: -0.5      # inhibitory threshold (paper)
-  E: 70            # external input magnitude (paper)
-  cell_size: 1     # L_n [m] (paper)
-  r0: 1.4142135623730951  # receptive radius [m] (paper)
-  dt: 0.01         # neural integration step [s] (open)
-  iterations: 10   # integration steps per control step (open)
-  local_size: 17   # side of a Follow robot's local maps [cells] (open)
-forces:
-  C_A: 4           # attractive gain (open)
-  C_R: 2           # repulsive gain; also the Escape robot's speed (open)
-  desired_distance: 3      # R_d [m] (paper)
-  safe_distance: 35        # d_s of eq. (16) [m] (open)
-  robot_obstacle_distance: 1.5  # robots this near are bodies (-E) on own maps [m] (open)
-  escape_distance_per_robot: 0.5    # rules.escape_distance_grows: d_s grows per robot seen [m] (shoal)
-  safe_ground_wall_margin: 8        # rules.escape_to_safe_ground: safe ground this far from walls [m] (shoal)
-  safe_ground_reach_fraction: 0.9   # rules.escape_to_safe_ground: share of the farthest reachable distance (shoal)
-  safe_ground_settle_iterations: 200  # rules.escape_to_safe_ground: first integration of the arena map (shoal)
-  escape_repulsion_weight: 0.5      # rules.escape_keeps_distance: weight of an Escape robot's repulsion (shoal)
-adaptive:
-  stride: 0.1      # U per control step (open)
-  initial_alpha_A: 0.5     # (paper)
-  fixed_alpha_A: 0.5       # fixed-ratio ablation (open)
-  average_over: 1  # Avr(i) over the k nearest neighbours (open)
-max_speed: 1.4     # V_max [m/s] (paper)
-sensing_range: 8   # R_s [m] (paper)
-align: hold        # what an Align robot does (open)
-threat_memory_merge: 1   # [m] (open)
-rules:             # shoal's rules: every one is false in the paper's method (deploy/params/paper.yaml)
-  remember_target: true          # a follower that loses sight of all it follows heads for where it last saw one
-  search_when_cut_off: true      # a follower that no longer sees a lower index searches where it last saw one
-  full_memory_pull: true         # the pull toward a remembered place is C_A, not alpha_A * C_A
-  go_on_when_lost: true          # a follower that finds nobody at the remembered place goes on R_s, once
-  escape_no_return: true         # the Escape robot never steers back to the neuron it came from while another is a candidate
-  repulsion_bodies: true         # robots within robot_obstacle_distance are -E on a follower's repulsion map too
-  handoff_needs_no_threat: true  # the Escape robot hands over only while it senses no threat itself
-  new_threat_in_range_only: true # a threat is new to a follower only when it appears within range
-  skip_obstacle_cells: true      # an obstacle neuron is never a command neuron
-  inhibited_fallback: true       # eq. (14) with no candidate takes the least inhibited neighbour
-  inhibition_without_bodies: false  # sum [x_l]- of eq. (25) from obstacles and walls alone, not robot bodies
-  escape_to_safe_ground: true    # the Escape robot climbs towards safe ground (+E) instead of descending the threats' activity
-  escape_distance_grows: false   # d_s grows with the robots the Escape robot has seen
-  flee_flight_origin: true       # an Escape robot keeps its escape distance from where it joined the escape
-  escape_keeps_distance: true    # an Escape robot keeps R_d from other Escape robots
-  newest_escape_leads: true      # an Escape robot hands over to one it sees turned Escape after it did
+# shoal agent parameters, one a line: value, then meaning [unit] (kind). Every key is optional.
+# Written by `shoal-agent --print-params` from the parameter registry (agent/src/param_registry.cpp);
+# deploy/params/default.yaml is that output without --params: the built-in defaults. Do not edit
+# it by hand: change the registry or params.hpp and regenerate (docs/parameters.md says how).
+# Kinds: paper = the paper's value; open = the paper leaves it open, shoal's choice;
+# shoal = serves one of shoal's rules; baseline = a baseline's (source: its paper, scaled or ours).
+binn:                     # shunting neurons and lateral connections, eq. (5)-(8)
+  A: 15                   # passive decay rate [1/s] (paper)
+  B: 1                    # upper bound of activity (paper)
+  D: 1                    # lower bound magnitude: activity in [-D, B] (paper)
+  mu: 1                   # lateral weight scale, w = mu/|kl| (paper)
+  beta: 1                 # inhibitory lateral scale, g = beta*w (open)
+  sigma: -0.5             # threshold of inhibitory lateral connections (paper)
+  E: 70                   # magnitude of external inputs (paper)
+  cell_size: 1            # L_n, the spacing of the neurons [m] (paper)
+  r0: 1.4142135623730951  # receptive radius; sqrt(2) reaches the diagonals [m] (paper)
+  dt: 0.01                # neural integration step [s] (open)
+  iterations: 10          # neural integration steps per control step (open)
+  local_size: 17          # side of a Follow robot's local maps [cells] (open)
+forces:                               # virtual forces, eq. (12), (15), (16)
+  C_A: 4                              # attractive force gain (open)
+  C_R: 2                              # repulsive force gain; also sets the Escape robot's speed, eq. (16), (26) (open)
+  desired_distance: 3                 # R_d, the distance kept to neighbours [m] (paper)
+  safe_distance: 35                   # d_s of eq. (16): F_RT acts while the threat is nearer [m] (open)
+  robot_obstacle_distance: 1.5        # other robots this near are bodies (-E) on the robot's own maps [m] (open)
+  escape_distance_per_robot: 0.5      # rules.escape_distance_grows: d_s grows this much per robot seen beyond the first [m] (shoal)
+  safe_ground_wall_margin: 8          # rules.escape_to_safe_ground: safe ground keeps this far from the walls [m] (shoal)
+  safe_ground_reach_fraction: 0.9     # rules.escape_to_safe_ground: share of the farthest reachable distance when d_s is out of reach (shoal)
+  safe_ground_settle_iterations: 200  # rules.escape_to_safe_ground: extra integration steps of the arena map on the first Escape step (shoal)
+  escape_repulsion_weight: 0.5        # rules.escape_keeps_distance: weight of an Escape robot's repulsion from close neighbours (shoal)
+adaptive:               # self-adaptive ratio, eq. (25) and Algorithm 1
+  stride: 0.1           # U, change of alpha_A per control step (open)
+  initial_alpha_A: 0.5  # alpha_A at the start, Algorithm 1 line 2 (paper)
+  fixed_alpha_A: 0.5    # alpha_A of the fixed-ratio ablation (open)
+  average_over: 1       # Avr(i) averages the distances to the k nearest neighbours seen; 0: all [robots] (open)
+max_speed: 1.4          # V_max of eq. (26); must equal the scenario's max_speed [m/s] (paper)
+sensing_range: 8        # R_s of the robot's own sensors, as the robot knows it; must equal the scenario's sensing_range [m] (paper)
+align: hold             # what an Align robot does before it is recruited: hold still or separate (keep R_d) (open)
+threat_memory_merge: 1  # sensed threats nearer than this to a remembered one are the same [m] (open)
+novak:                                     # baseline novak: modified Boids (Novak et al. 2021)
+  cohesion_gain: 0.1                       # k_c, ours [1/s^2] (baseline)
+  separation_gain: 0.9                     # k_s, ours: k_c * R_d^2 for R_d = 3 m [m^2/s^2] (baseline)
+  alignment_gain: 0.5                      # k_a, ours: just above critical damping of a pair [1/s] (baseline)
+  repulsion_gain: 2                        # k_r, threat and obstacles alike, ours [m/s^2] (baseline)
+  repulsion_range: 8                       # where the escape term fades to zero, ours: R_s of the paper under study [m] (baseline)
+  passive_aligns_with_escaping_only: true  # Passive mode aligns with the escaping neighbours only, ours (baseline)
+  track_timeout_s: 1                       # a neighbour unseen this long loses its velocity estimate, ours [s] (baseline)
+berlinger:                          # baseline berlinger: fountain evasion with Lennard-Jones aggregation (Berlinger et al. 2021)
+  escape_angle_deg: 110             # heading = threat bearing +/- this, paper: fountain.py [deg] (baseline)
+  require_threat_behind: false      # escape only from a threat behind, as fountain.py, ours: off (baseline)
+  escape_until_safe_distance: true  # keep escaping from the remembered threat until d_s, ours (baseline)
+  threat_lost_timeout_s: 2          # threat unseen this long: aggregate and turn, paper [s] (baseline)
+  min_escape_time_s: 30             # escape at least this long before regrouping, paper [s] (baseline)
+  regroup_distance_rd: 1.953125     # centroid nearer than this ends the escape, scaled [R_d] (baseline)
+  rejoin_distance_rd: 0.78125       # centroid nearer than this ends aggregate-and-turn, scaled [R_d] (baseline)
+  aggregation_weight: 0.5           # weight of the centroid against the escape angle, paper: fountain.py (baseline)
+  lj_a: 12                          # Lennard-Jones repulsive exponent, paper: exp_LJpot.py (baseline)
+  lj_b: 6                           # Lennard-Jones attractive exponent, paper: exp_LJpot.py (baseline)
+  lj_epsilon: 100                   # Lennard-Jones well depth; sets the speed via caudal_gain_hz, paper (baseline)
+  lj_gamma: 1                       # Lennard-Jones force gain, paper: exp_LJpot.py (baseline)
+  lj_clip_ratio: 2.25               # r_const / r_target, paper (baseline)
+  caudal_base_hz: 1.5               # caudal frequency at zero LJ magnitude, paper [Hz] (baseline)
+  caudal_gain_hz: 0.004             # frequency per unit of LJ magnitude, paper [Hz] (baseline)
+  caudal_max_hz: 2                  # frequency cap, reached at V_max, paper [Hz] (baseline)
+  caudal_range_deg: 35              # LJ aggregation moves only if the turn is smaller, paper [deg] (baseline)
+  recruit_by_mode: true             # robots that see a neighbour in Escape or Follow mode aggregate, ours (baseline)
+  escape_once_per_threat: true      # a threat once escaped from never triggers again, paper; per threat is ours (baseline)
+  threat_merge_distance: 1          # sensed threats nearer than this are the same one, ours [m] (baseline)
+  track_timeout_s: 1                # neighbour heading estimate timeout, ours [s] (baseline)
+rules:                              # shoal's rules, each one switch: every one is false in the paper's method (deploy/params/paper.yaml)
+  remember_target: true             # a follower that loses sight of all it follows heads for where it last saw one (shoal)
+  search_when_cut_off: true         # a follower that no longer sees a lower index searches where it last saw one (shoal)
+  full_memory_pull: true            # the pull toward a remembered place is C_A, not alpha_A * C_A (shoal)
+  go_on_when_lost: true             # a follower that finds nobody at the remembered place goes on R_s, once (shoal)
+  escape_no_return: true            # the Escape robot never steers back to the neuron it came from while another is a candidate (shoal)
+  repulsion_bodies: true            # robots within robot_obstacle_distance are -E on a follower's repulsion map too (shoal)
+  handoff_needs_no_threat: true     # the Escape robot hands over only while it senses no threat itself (shoal)
+  new_threat_in_range_only: true    # a threat is new to a follower only when it appears within range (shoal)
+  skip_obstacle_cells: true         # an obstacle neuron is never a command neuron (shoal)
+  inhibited_fallback: true          # eq. (14) with no candidate takes the least inhibited neighbour (shoal)
+  inhibition_without_bodies: false  # sum [x_l]- of eq. (25) from obstacles and walls alone, not robot bodies (shoal)
+  escape_to_safe_ground: true       # the Escape robot climbs towards safe ground (+E) instead of descending the threats' activity (shoal)
+  escape_distance_grows: false      # d_s grows with the robots the Escape robot has seen (shoal)
+  flee_flight_origin: true          # an Escape robot keeps its escape distance from where it joined the escape (shoal)
+  escape_keeps_distance: true       # an Escape robot keeps R_d from other Escape robots (shoal)
+  newest_escape_leads: true         # an Escape robot hands over to one it sees turned Escape after it did (shoal)

@@ -83,28 +83,47 @@ struct ShoalRules {
 };
 
 
-/// Each rule's name in params.yaml (group `rules`) and its switch.
+/// Each rule's name in params.yaml (group `rules`), its switch and what it
+/// does in one line: the parameter registry (param_registry.cpp) takes the
+/// rules from here, so a new rule is one line below.
 struct RuleSwitch {
   const char* name;
   bool ShoalRules::*member;
+  const char* meaning;
 };
 inline constexpr RuleSwitch kRuleSwitches[] = {
-    {"remember_target", &ShoalRules::remember_target},
-    {"search_when_cut_off", &ShoalRules::search_when_cut_off},
-    {"full_memory_pull", &ShoalRules::full_memory_pull},
-    {"go_on_when_lost", &ShoalRules::go_on_when_lost},
-    {"escape_no_return", &ShoalRules::escape_no_return},
-    {"repulsion_bodies", &ShoalRules::repulsion_bodies},
-    {"handoff_needs_no_threat", &ShoalRules::handoff_needs_no_threat},
-    {"new_threat_in_range_only", &ShoalRules::new_threat_in_range_only},
-    {"skip_obstacle_cells", &ShoalRules::skip_obstacle_cells},
-    {"inhibited_fallback", &ShoalRules::inhibited_fallback},
-    {"inhibition_without_bodies", &ShoalRules::inhibition_without_bodies},
-    {"escape_to_safe_ground", &ShoalRules::escape_to_safe_ground},
-    {"escape_distance_grows", &ShoalRules::escape_distance_grows},
-    {"flee_flight_origin", &ShoalRules::flee_flight_origin},
-    {"escape_keeps_distance", &ShoalRules::escape_keeps_distance},
-    {"newest_escape_leads", &ShoalRules::newest_escape_leads},
+    {"remember_target", &ShoalRules::remember_target,
+     "a follower that loses sight of all it follows heads for where it last saw one"},
+    {"search_when_cut_off", &ShoalRules::search_when_cut_off,
+     "a follower that no longer sees a lower index searches where it last saw one"},
+    {"full_memory_pull", &ShoalRules::full_memory_pull,
+     "the pull toward a remembered place is C_A, not alpha_A * C_A"},
+    {"go_on_when_lost", &ShoalRules::go_on_when_lost,
+     "a follower that finds nobody at the remembered place goes on R_s, once"},
+    {"escape_no_return", &ShoalRules::escape_no_return,
+     "the Escape robot never steers back to the neuron it came from while another is a candidate"},
+    {"repulsion_bodies", &ShoalRules::repulsion_bodies,
+     "robots within robot_obstacle_distance are -E on a follower's repulsion map too"},
+    {"handoff_needs_no_threat", &ShoalRules::handoff_needs_no_threat,
+     "the Escape robot hands over only while it senses no threat itself"},
+    {"new_threat_in_range_only", &ShoalRules::new_threat_in_range_only,
+     "a threat is new to a follower only when it appears within range"},
+    {"skip_obstacle_cells", &ShoalRules::skip_obstacle_cells,
+     "an obstacle neuron is never a command neuron"},
+    {"inhibited_fallback", &ShoalRules::inhibited_fallback,
+     "eq. (14) with no candidate takes the least inhibited neighbour"},
+    {"inhibition_without_bodies", &ShoalRules::inhibition_without_bodies,
+     "sum [x_l]- of eq. (25) from obstacles and walls alone, not robot bodies"},
+    {"escape_to_safe_ground", &ShoalRules::escape_to_safe_ground,
+     "the Escape robot climbs towards safe ground (+E) instead of descending the threats' activity"},
+    {"escape_distance_grows", &ShoalRules::escape_distance_grows,
+     "d_s grows with the robots the Escape robot has seen"},
+    {"flee_flight_origin", &ShoalRules::flee_flight_origin,
+     "an Escape robot keeps its escape distance from where it joined the escape"},
+    {"escape_keeps_distance", &ShoalRules::escape_keeps_distance,
+     "an Escape robot keeps R_d from other Escape robots"},
+    {"newest_escape_leads", &ShoalRules::newest_escape_leads,
+     "an Escape robot hands over to one it sees turned Escape after it did"},
 };
 
 inline ShoalRules ShoalRules::none() {
