@@ -19,6 +19,7 @@ add_library(shoal_agent
   src/param_registry.cpp
   src/params_io.cpp
   src/params_docs.cpp
+  src/world_agreement.cpp
   src/baseline_params.cpp
   src/neighbour_motion.cpp
   src/novak_controller.cpp

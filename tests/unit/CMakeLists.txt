@@ -30,6 +30,7 @@ shoal_unit_test(shoal_agent_tests
     agent/binn_controller_test.cpp
     agent/params_io_test.cpp
     agent/param_registry_test.cpp
+    agent/world_agreement_test.cpp
     agent/shoal_rules_test.cpp
   LIBS shoal::agent OpenSSL::Crypto)
 

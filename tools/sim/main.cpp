@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "shoal/agent/params_io.hpp"
+#include "shoal/agent/world_agreement.hpp"
 #include "shoal/cli/usage.hpp"
 #include "shoal/observer/run_writer.hpp"
 #include "shoal/world/scenario_loader.hpp"
@@ -48,6 +49,14 @@ int main(int argc, char** argv) {
     params = shoal::agent::load_method_params(*method, params_file);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shoal-sim: %s\n", e.what());
+    return 2;
+  }
+  // The controllers plan with their own R_s and V_max, the world senses and
+  // clamps with the scenario's: a run with two values of one quantity is refused.
+  if (const std::string why = shoal::agent::disagreement_with_world(params, scenario.sensing_range, scenario.max_speed);
+      !why.empty()) {
+    std::fprintf(stderr, "shoal-sim: the parameters (%s) and the scenario (%s) disagree: %s; make them equal\n",
+                 params_file.empty() ? "built-in defaults" : params_file.c_str(), scenario_file.c_str(), why.c_str());
     return 2;
   }
   try {

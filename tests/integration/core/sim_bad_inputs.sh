@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Bad scenario or parameter files make shoal-sim exit 2 with
-# "file:line: field: reason"; bad options exit 2 too.
+# "file:line: field: reason"; bad options, and parameters whose R_s or V_max
+# differ from the scenario's, exit 2 too.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 source "$(dirname "${BASH_SOURCE[0]}")/sim_lib.sh"
@@ -56,6 +57,12 @@ core_expect_exit2 "unknown parameter" "params_unknown\.yaml:3: binn\.Z: unknown 
 
 printf 'binn:\n  beta: 1.5\n' >"$WORK/params_range.yaml"
 core_expect_exit2 "parameter out of range" "params_range\.yaml:2: binn\.beta: 1\.5 is outside \[0, 1\]" --scenario "$good" --params "$WORK/params_range.yaml" --out "$WORK/r"
+
+# The agent's R_s and V_max are the scenario's, or the run is refused.
+printf 'sensing_range: 7\n' >"$WORK/params_short_sight.yaml"
+core_expect_exit2 "R_s disagrees with the scenario" "sensing_range: 7 m in the agent's parameters, 8 m in the scenario" --scenario "$good" --params "$WORK/params_short_sight.yaml" --out "$WORK/r"
+write_scenario fast && echo "max_speed: 2" >>"$WORK/fast.yaml"
+core_expect_exit2 "V_max disagrees with the scenario" "max_speed: 1\.4 m/s in the agent's parameters, 2 m/s in the scenario" --scenario "$WORK/fast.yaml" --out "$WORK/r"
 
 core_expect_exit2 "missing scenario file" "nonexistent" --scenario "$WORK/nonexistent.yaml" --out "$WORK/r"
 core_expect_exit2 "unknown method" "--method: 'teleport'" --scenario "$good" --method teleport --out "$WORK/r"
