@@ -41,7 +41,7 @@ RunInfo from_wire(const wire::RunInfo& w) {
   info.arena = Arena{w.arena().width(), w.arena().height()};
   info.dt_s = w.dt_s();
   info.t_max_s = w.t_max_s();
-  info.safe_distance = w.safe_distance();
+  info.danger_radius = w.safe_distance();
   info.sensing_range = w.sensing_range();
   info.robot_radius = w.robot_radius();
   info.max_speed = w.max_speed();

@@ -106,7 +106,7 @@ json build_data(const RunRecord& run, const ReplayOptions& opts) {
                {"dt", milli(info.dt_s)},
                {"robot_radius", milli(info.robot_radius)},
                {"sensing_range", milli(info.sensing_range)},
-               {"safe_distance", milli(info.safe_distance)},
+               {"safe_distance", milli(info.danger_radius)},
                {"robot_ids", ids}};
 
   json obstacles = json::array();

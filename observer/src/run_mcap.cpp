@@ -101,7 +101,7 @@ json scene_update(const RunInfo& info, const WorldState& s, std::uint64_t ns) {
     if (t.appear_at_s > s.time_s + 1e-9) continue;
     json e = entity("threat_" + std::to_string(k), ns);
     e["cylinders"] = json::array({cylinder(t.x, t.y, 1.0, 1.0, rgba(0.8, 0.0, 0.0, 1.0)),
-                                  cylinder(t.x, t.y, 2 * info.safe_distance, 0.02, rgba(0.8, 0.0, 0.0, 0.12))});
+                                  cylinder(t.x, t.y, 2 * info.danger_radius, 0.02, rgba(0.8, 0.0, 0.0, 0.12))});
     entities.push_back(e);
   }
   // Threats not yet appeared are deleted, so seeking back in time hides them again.

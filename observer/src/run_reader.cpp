@@ -378,7 +378,7 @@ RunInfo parse_run_info(const std::string& json_text, const std::string& source) 
   info.dt_s = finite_field(j, "dt_s", source);
   if (!(info.dt_s > 0.0)) throw RunReadError(source + ": dt_s must be > 0");
   info.t_max_s = finite_field(j, "t_max_s", source, 0.0);
-  info.safe_distance = finite_field(j, "safe_distance", source, 0.0);
+  info.danger_radius = finite_field(j, "safe_distance", source, 0.0);
   info.sensing_range = finite_field(j, "sensing_range", source, 0.0);
   info.robot_radius = finite_field(j, "robot_radius", source, 0.0);
   info.max_speed = finite_field(j, "max_speed", source, 0.0);

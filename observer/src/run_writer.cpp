@@ -41,7 +41,7 @@ std::string run_info_json(const RunInfo& info) {
   j["arena_height"] = info.arena.height;
   j["dt_s"] = info.dt_s;
   j["t_max_s"] = info.t_max_s;
-  j["safe_distance"] = info.safe_distance;
+  j["safe_distance"] = info.danger_radius;
   j["sensing_range"] = info.sensing_range;
   j["robot_radius"] = info.robot_radius;
   j["max_speed"] = info.max_speed;

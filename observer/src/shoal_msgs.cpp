@@ -141,7 +141,7 @@ std::vector<std::uint8_t> cdr(const RunInfo& i) {
   put(w, i.arena);
   w.f64(i.dt_s);
   w.f64(i.t_max_s);
-  w.f64(i.safe_distance);
+  w.f64(i.danger_radius);
   w.f64(i.sensing_range);
   w.f64(i.robot_radius);
   w.f64(i.max_speed);

@@ -86,7 +86,7 @@ observer::RunRecord make_synthetic_run(const SyntheticOptions& opts) {
   info.arena = {70.0, 70.0};
   info.dt_s = opts.dt_s;
   info.t_max_s = opts.duration_s;
-  info.safe_distance = 40.0;
+  info.danger_radius = 40.0;
   info.sensing_range = 8.0;
   info.robot_radius = 0.2;
   info.max_speed = 1.4;

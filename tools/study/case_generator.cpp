@@ -18,11 +18,11 @@ namespace shoal::study {
 namespace {
 
 // Case constants (docs/studies.md): the paper's 70 x 70 m arena, 13 robots,
-// R_s = 8 m, danger radius kCaseSafeDistance.
+// R_s = 8 m, danger radius kCaseDangerRadius.
 constexpr double kArena = 70.0;
 constexpr int kRobots = 13;
 constexpr double kSensing = 8.0;
-constexpr double kSafe = kCaseSafeDistance;
+constexpr double kDangerRadius = kCaseDangerRadius;
 constexpr double kRobotRadius = 0.2;
 constexpr double kObstacleGap = 4.0;  // free space between two obstacles, so no narrow pockets
 
@@ -47,12 +47,12 @@ bool shape_clear_of(const Shape& s, const std::vector<Shape>& others) {
   return true;
 }
 
-// A safe point (>= d_s from every threat, clear of static obstacles) exists.
+// A safe point (at least the danger radius from every threat, clear of static obstacles) exists.
 bool safe_region_exists(const std::vector<Threat>& threats) {
   for (double x = 1.0; x < kArena; x += 1.0) {
     for (double y = 1.0; y < kArena; y += 1.0) {
       bool ok = true;
-      for (const auto& t : threats) ok = ok && dist({x, y}, t.p) >= kSafe + 2.0;
+      for (const auto& t : threats) ok = ok && dist({x, y}, t.p) >= kDangerRadius + 2.0;
       if (ok) return true;
     }
   }
@@ -159,7 +159,7 @@ std::string to_yaml(Family family, std::uint64_t seed, const Case& c) {
   h.family = std::string(to_string(family));
   h.seed = seed;
   h.width = h.height = kArena;
-  h.safe_distance = kSafe;
+  h.danger_radius = kDangerRadius;
   h.sensing_range = kSensing;
   h.robot_radius = kRobotRadius;
   return generated::case_yaml(h, c);

@@ -20,7 +20,7 @@ std::string_view family_names();
 
 /// Danger radius of every generated case [m] (the scenario's safe_distance):
 /// the swarm has escaped when every robot is at least this far from every threat.
-inline constexpr double kCaseSafeDistance = 20.0;
+inline constexpr double kCaseDangerRadius = 20.0;
 
 /// The scenario YAML of case `seed` of `family`. The same (family, seed)
 /// always gives the same text.

@@ -20,7 +20,7 @@ constexpr double kObstacleClearance = 0.5;
 constexpr double kThreatClearance = 1.0;
 constexpr double kMovingClearance = 2.0;
 // Ground counts as free when a robot body fits with this margin; as safe when
-// it is also this much beyond the safe distance of every threat.
+// it is also this much beyond the danger radius of every threat.
 constexpr double kFreeMargin = 0.3;
 constexpr double kSafeMargin = 1.0;
 constexpr double kCell = 1.0;  // grid of the room check [m]
@@ -29,7 +29,7 @@ bool is_static(const ObstacleInfo& o) { return o.vx == 0.0 && o.vy == 0.0; }
 
 // Cells of a kCell grid over the arena that a robot could stand on
 // (moving obstacles ignored: they pass), and those beyond every threat's
-// safe distance.
+// danger radius.
 struct Grid {
   int nx = 0, ny = 0;
   std::vector<std::uint8_t> free, safe;
@@ -69,7 +69,7 @@ Grid make_grid(const world::Scenario& s) {
     for (int i = 0; i < g.nx; ++i) {
       if (!g.safe[g.at(i, j)]) continue;
       for (const auto& t : s.threats) {
-        if (std::hypot(g.cx(i) - t.x, g.cy(j) - t.y) < s.safe_distance + kSafeMargin) {
+        if (std::hypot(g.cx(i) - t.x, g.cy(j) - t.y) < s.danger_radius + kSafeMargin) {
           g.safe[g.at(i, j)] = 0;
           break;
         }
@@ -170,8 +170,8 @@ CaseValidity check_case(const world::Scenario& s) {
   v.room_needed_m2 = static_cast<double>(s.robots.size()) * kRoomPerRobot;
   v.room_m2 = reachable_room(s);
   if (v.room_m2 < v.room_needed_m2) {
-    fail(fmt::format("{:.0f} m^2 of reachable ground beyond the safe distance of {} m, the swarm needs {:.0f}", v.room_m2,
-                     s.safe_distance, v.room_needed_m2));
+    fail(fmt::format("{:.0f} m^2 of reachable ground beyond the danger radius of {} m, the swarm needs {:.0f}", v.room_m2,
+                     s.danger_radius, v.room_needed_m2));
   }
   return v;
 }

@@ -35,7 +35,7 @@ std::string clearance_scenario_yaml() {
       "# into its straight way out, one on each side.\n"
       "name: clearance-001\nseed: 1\narena: {width: 70, height: 70}\ndt: 0.1\nt_max: 120\nend_after_escape: 5\n"
       "sensing_range: 8\nrobot_radius: 0.2\nmax_speed: 1.4\n";
-  y += fmt::format("safe_distance: {}\n", kCaseSafeDistance);
+  y += fmt::format("safe_distance: {}\n", kCaseDangerRadius);
   y += fmt::format("threats:\n  - {{position: [{}, {}], appear_at: 0}}\n", kThreatX, kThreatY);
   y += fmt::format("robots:\n  - {{id: 1, position: [{}, {}]}}\n", kRobotX, kRobotY);
   y += "obstacles:\n";

@@ -30,7 +30,7 @@ FailureAnatomy failure_anatomy(const observer::RunRecord& run) {
     }
     bool unsafe = false;
     for (const auto& th : run.info.threats) {
-      if (th.appear_at_s <= t && std::hypot(r.x - th.x, r.y - th.y) < run.info.safe_distance) unsafe = true;
+      if (th.appear_at_s <= t && std::hypot(r.x - th.x, r.y - th.y) < run.info.danger_radius) unsafe = true;
     }
     if (unsafe) {
       ++a.unsafe;

@@ -143,7 +143,7 @@ ReportDocument generalize_document(const GeneralizeHeader& h, const std::vector<
                           h.version.empty() ? "(version unknown)" : h.version, h.params_source, h.params_sha256,
                           h.overrides.empty() ? "" : fmt::format(", with `--set {}`", h.overrides)));
   d.paragraph(
-      "Success is the world's rule: every robot still in the swarm at least the case's safe distance from every "
+      "Success is the world's rule: every robot still in the swarm at least the case's danger radius from every "
       "threat that has appeared, no contact, no member lost. Intervals are Wilson 95 % score intervals. Escape time "
       "and energy are mean ± sample standard deviation over the successful runs.");
 

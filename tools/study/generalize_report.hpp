@@ -37,7 +37,7 @@ struct PrimaryCauses {
   std::size_t incomplete = 0;    ///< cut short
   std::size_t collision = 0;     ///< a robot-robot or robot-obstacle contact
   std::size_t lost_members = 0;  ///< no contact, but robots cut off from the swarm at the end
-  std::size_t never_escaped = 0; ///< none of those: t_max reached with robots within the safe distance
+  std::size_t never_escaped = 0; ///< none of those: t_max reached with robots within the danger radius
   std::size_t other = 0;
 };
 

@@ -16,7 +16,7 @@ std::string case_yaml(const CaseHeader& h, const Case& c) {
   y += fmt::format(
       "name: {}-{:03d}\nseed: {}\narena: {{width: {}, height: {}}}\ndt: 0.1\nt_max: {}\nend_after_escape: 10\n"
       "safe_distance: {}\nsensing_range: {}\nrobot_radius: {}\nmax_speed: 1.4\n",
-      h.family, h.seed, h.seed, h.width, h.height, c.t_max, h.safe_distance, h.sensing_range, h.robot_radius);
+      h.family, h.seed, h.seed, h.width, h.height, c.t_max, h.danger_radius, h.sensing_range, h.robot_radius);
   y += "threats:\n";
   for (const auto& t : c.threats) y += fmt::format("  - {{position: [{:.2f}, {:.2f}], appear_at: {:.1f}}}\n", t.p.x, t.p.y, t.t);
   y += "robots:\n";

@@ -39,7 +39,7 @@ struct CaseHeader {
   std::uint64_t seed = 0;
   std::string comment;  ///< extra "# ..." lines after the first, or empty
   double width = 70.0, height = 70.0;
-  double safe_distance = 20.0;
+  double danger_radius = 20.0;  ///< written as the scenario key safe_distance [m]
   double sensing_range = 8.0;
   double robot_radius = 0.2;
   bool moving_bounce = false;  ///< moving obstacles get `bounce: true`

@@ -244,7 +244,7 @@ std::string to_yaml(Family family, std::uint64_t seed, const LayoutSpec& spec, c
   h.comment = layout_comment(spec);
   h.width = spec.width;
   h.height = spec.height;
-  h.safe_distance = spec.safe_distance;
+  h.danger_radius = spec.danger_radius;
   h.sensing_range = kSensing;
   h.robot_radius = kRobotRadius;
   h.moving_bounce = true;

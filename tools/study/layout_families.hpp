@@ -36,7 +36,7 @@ struct LayoutSpec {
   bool scattered = false;              ///< static obstacles anywhere in the arena
   int moving_obstacles = 0;            ///< all with bounce: true
   int threats = 1;                     ///< the first at t = 0, the others later
-  double safe_distance = kCaseSafeDistance;
+  double danger_radius = kCaseDangerRadius;  ///< the scenario's safe_distance [m]
   double t_max = 120.0;
 };
 

@@ -212,7 +212,7 @@ std::map<std::string, AnatomySum> anatomy_table(Context& c, const std::string& f
         "robots cut off from the swarm (outside its largest sensing-connected group) and their mode; runs split into "
         "three or more groups; runs where a cut-off robot's hierarchy index exceeds the number of robots (it can only "
         "count up like that when followers that lost the chain take their index from each other); robots left "
-        "within the safe distance of a threat.",
+        "within the danger radius of a threat.",
         family));
   } else {
     c.doc.paragraph(fmt::format("Where the failed runs ({}) left their robots (columns as in Table I):", family));
@@ -235,7 +235,7 @@ std::string anatomy_sentence(const std::string& who, const std::string& family, 
                      a.runaway_runs, a.max_hierarchy, a.robots);
   }
   if (a.split_runs > 0) s += fmt::format("; {} runs end split into three or more groups", a.split_runs);
-  s += fmt::format("; {} runs leave robots within the safe distance of a threat ({} robots, {} of them in the swarm).",
+  s += fmt::format("; {} runs leave robots within the danger radius of a threat ({} robots, {} of them in the swarm).",
                    a.with_unsafe, a.unsafe, a.unsafe_main);
   return s;
 }
@@ -417,7 +417,7 @@ void table_one(Context& c) {
                                   "and the steering's velocity memory keeps a fleeing robot moving after the threat is "
                                   "out of sight ({} of {} runs touch the arena wall). Only robots that see the threat or "
                                   "an escaping neighbour flee; cohesion alone does not pull the rest along: its failed "
-                                  "runs leave {} robots within the safe distance of the threat, {} of them never out of "
+                                  "runs leave {} robots within the danger radius of the threat, {} of them never out of "
                                   "Normal (Align) mode.",
                                   g["novak"].failures.wall_contact, g["novak"].runs, anatomy.at("novak").unsafe,
                                   anatomy.at("novak").unsafe_align)),
@@ -425,7 +425,7 @@ void table_one(Context& c) {
                                       "Lennard-Jones potential; robots that see neither the threat nor an escaping "
                                       "neighbour stay at rest. Obstacles are not in its rules ({} of {} runs with "
                                       "obstacle contacts; the paper: \"many robots collide with obstacles\"). Its failed "
-                                      "runs leave {} robots within the safe distance of the threat, {} of them never "
+                                      "runs leave {} robots within the danger radius of the threat, {} of them never "
                                       "recruited (Align). Its escape heading is held at 110° from the threat bearing, not "
                                       "away from it; with the threat near a corner that heading often runs along or into "
                                       "a wall ({} of {} runs touch the arena wall).",
@@ -917,11 +917,11 @@ void write_paper_report(const fs::path& study_dir, const PaperPlan& plan, const 
       "every table also as CSV in `tables/`.",
       plan.cases, rows.size(), plan.cases));
   front.bullets({
-      fmt::format("**Success** = the swarm escaped (every robot at least the scenario's safe distance, {} m, from "
+      fmt::format("**Success** = the swarm escaped (every robot at least the scenario's danger radius (`safe_distance`), {} m, from "
                   "every threat, and staying so to the end), with no contact of any kind (robot-robot, robot-obstacle, "
                   "arena wall) and no member outside the largest sensing-connected group at the end. Success rate = "
                   "successful runs / runs.",
-                  kCaseSafeDistance),
+                  kCaseDangerRadius),
       "**Escape time** = the start of the final escaped period; **energy** = Σ over robots of ∫ P dt from 0 to the "
       "escape time (or to the end when never escaped), P = 0.29 + 7.4 v W (motion power, Mei et al.).",
       "Unless a column says otherwise, escape time and energy are **mean ± sample sd over the successful runs** of a "

@@ -118,7 +118,7 @@ wire::RunInfo to_wire(const RunInfo& info) {
   w.arena().height(info.arena.height);
   w.dt_s(info.dt_s);
   w.t_max_s(info.t_max_s);
-  w.safe_distance(info.safe_distance);
+  w.safe_distance(info.danger_radius);
   w.sensing_range(info.sensing_range);
   w.robot_radius(info.robot_radius);
   w.max_speed(info.max_speed);

@@ -389,7 +389,7 @@ Scenario parse_scenario(std::string_view yaml_text, std::string_view source_name
   s.t_max = root.positive("t_max", 120.0);
   if (s.t_max / s.dt > kMaxSteps) root.fail(root_node["t_max"], "t_max", "t_max/dt exceeds 1e7 steps");
   s.end_after_escape = root.non_negative("end_after_escape", 10.0);
-  s.safe_distance = root.positive("safe_distance", 20.0);
+  s.danger_radius = root.positive("safe_distance", 20.0);  // the key scenario files use
   s.sensing_range = root.positive("sensing_range", 8.0);
   s.robot_radius = root.positive("robot_radius", 0.2);
   s.max_speed = root.positive("max_speed", 1.4);

@@ -307,15 +307,15 @@ struct World::Impl {
     }
   }
 
-  // Every robot still in the swarm (not lost) is at least d_s from every
-  // threat that has appeared.
+  // Every robot still in the swarm (not lost) is at least the danger radius
+  // from every threat that has appeared.
   bool escaped_now() const {
     for (const auto& b : bodies) {
       if (b.lost) continue;
       for (std::size_t k = 0; k < sc.threats.size(); ++k) {
         if (!threat_active(k)) continue;
         const auto& t = sc.threats[k];
-        if (std::hypot(b.x - t.x, b.y - t.y) < sc.safe_distance) return false;
+        if (std::hypot(b.x - t.x, b.y - t.y) < sc.danger_radius) return false;
       }
     }
     return true;
@@ -349,7 +349,7 @@ RunInfo World::run_info() const {
   info.arena = s.arena;
   info.dt_s = s.dt;
   info.t_max_s = s.t_max;
-  info.safe_distance = s.safe_distance;
+  info.danger_radius = s.danger_radius;
   info.sensing_range = s.sensing_range;
   info.robot_radius = s.robot_radius;
   info.max_speed = s.max_speed;

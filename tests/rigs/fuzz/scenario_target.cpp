@@ -42,7 +42,7 @@ void check_scenario(const world::Scenario& s) {
   const auto finite_positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!finite_positive(s.arena.width) || !finite_positive(s.arena.height)) violated("scenario", "arena not positive");
   if (!finite_positive(s.dt) || !finite_positive(s.t_max) || !finite_positive(s.robot_radius) ||
-      !finite_positive(s.max_speed) || !finite_positive(s.sensing_range) || !finite_positive(s.safe_distance)) {
+      !finite_positive(s.max_speed) || !finite_positive(s.sensing_range) || !finite_positive(s.danger_radius)) {
     violated("scenario", "a size, period or speed is not positive and finite");
   }
   if (s.robots.empty()) violated("scenario", "no robots");

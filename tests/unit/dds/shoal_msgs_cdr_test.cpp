@@ -66,7 +66,7 @@ TEST(ShoalMsgsCdr, GivenRunInfoThenTheRecordingCarriesTheBytesTheDdsTopicCarries
   info.arena = {70.0, 35.5};
   info.dt_s = 0.1;
   info.t_max_s = 200.0;
-  info.safe_distance = 40.0;
+  info.danger_radius = 40.0;
   info.sensing_range = 8.0;
   info.robot_radius = 0.2;
   info.max_speed = 1.4;

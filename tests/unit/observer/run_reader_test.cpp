@@ -97,7 +97,7 @@ TEST_F(RunDirTest, GivenACompleteRunDirectory_WhenRead_ThenTheRunInfoMatchesTheJ
   EXPECT_DOUBLE_EQ(run.info.arena.width, 70.0);
   EXPECT_DOUBLE_EQ(run.info.arena.height, 50.0);
   EXPECT_DOUBLE_EQ(run.info.dt_s, 0.1);
-  EXPECT_DOUBLE_EQ(run.info.safe_distance, 40.0);
+  EXPECT_DOUBLE_EQ(run.info.danger_radius, 40.0);
   EXPECT_EQ(run.info.robot_ids, (std::vector<std::uint32_t>{1, 2}));
   ASSERT_EQ(run.info.obstacles.size(), 2u);
   EXPECT_DOUBLE_EQ(run.info.obstacles[0].vx, 0.0);  // omitted for a static obstacle

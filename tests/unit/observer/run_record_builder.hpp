@@ -18,7 +18,7 @@ class RunRecordBuilder {
     run_.info.arena = Arena{100.0, 100.0};
     run_.info.dt_s = 0.1;
     run_.info.t_max_s = 100.0;
-    run_.info.safe_distance = 40.0;
+    run_.info.danger_radius = 40.0;
     run_.info.sensing_range = 8.0;
     run_.info.robot_radius = 0.2;
     run_.info.max_speed = 1.4;

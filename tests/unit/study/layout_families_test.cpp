@@ -81,7 +81,7 @@ TEST(LayoutFamilies, GivenEveryCaseThenItLoadsAndIsSolvableInPrinciple) {
         EXPECT_TRUE(v.ok) << to_string(f) << " " << seed << ": " << v.reason;
         EXPECT_GE(v.room_m2, v.room_needed_m2);
         // the danger radius fits the arena with room to spare for the swarm
-        EXPECT_LT(2.0 * s.safe_distance, std::max(s.arena.width, s.arena.height)) << to_string(f) << " " << seed;
+        EXPECT_LT(2.0 * s.danger_radius, std::max(s.arena.width, s.arena.height)) << to_string(f) << " " << seed;
         const double rr = s.robot_radius;
         for (const auto& r : s.robots) {
           for (const auto& o : s.obstacles) {
@@ -163,10 +163,10 @@ TEST(CaseValidity, GivenARobotInsideAnObstacleThenInvalid) {
   EXPECT_NE(v.reason.find("robot"), std::string::npos) << v.reason;
 }
 
-TEST(CaseValidity, GivenNoRoomBeyondTheSafeDistanceThenInvalid) {
+TEST(CaseValidity, GivenNoRoomBeyondTheDangerRadiusThenInvalid) {
   auto s = world::parse_scenario(generate_case(Family::ThreatAnywhere, 3), "f.yaml");
   ASSERT_TRUE(check_case(s).ok);
-  s.safe_distance = std::hypot(s.arena.width, s.arena.height);  // no point of the arena is that far
+  s.danger_radius = std::hypot(s.arena.width, s.arena.height);  // no point of the arena is that far
   const auto v = check_case(s);
   EXPECT_FALSE(v.ok);
   EXPECT_EQ(v.room_m2, 0.0);
@@ -179,7 +179,7 @@ TEST(CaseValidity, GivenSafeGroundWalledOffFromTheSwarmThenInvalid) {
   // the right half
   world::Scenario s;
   s.arena = {40.0, 40.0};
-  s.safe_distance = 25.0;
+  s.danger_radius = 25.0;
   s.threats.push_back({10.0, 20.0, 0.0});
   s.robots.push_back({1, 12.0, 20.0, 0.0});
   s.robots.push_back({2, 14.0, 21.0, 0.0});

@@ -17,7 +17,7 @@ class ScenarioBuilder {
     s_.dt = 0.1;
     s_.t_max = 100.0;
     s_.end_after_escape = 10.0;
-    s_.safe_distance = 40.0;
+    s_.danger_radius = 40.0;
     s_.sensing_range = 8.0;
     s_.robot_radius = 0.2;
     s_.max_speed = 1.4;
@@ -38,8 +38,8 @@ class ScenarioBuilder {
     s_.end_after_escape = v;
     return *this;
   }
-  ScenarioBuilder& safe_distance(double v) {
-    s_.safe_distance = v;
+  ScenarioBuilder& danger_radius(double v) {
+    s_.danger_radius = v;
     return *this;
   }
   ScenarioBuilder& sensing_range(double v) {

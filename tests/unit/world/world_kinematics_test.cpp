@@ -106,8 +106,8 @@ TEST(WorldKinematics, GivenRobotsThatNeverGetSafe_WhenTMaxPasses_ThenTheRunEndsB
   EXPECT_EQ(w.finish_reason(), "t_max");
 }
 
-TEST(WorldKinematics, GivenARobotBeyondTheSafeDistance_WhenEscapedLongEnough_ThenTheRunEndsEscaped) {
-  World w(ScenarioBuilder().arena(60, 10).safe_distance(10.0).end_after_escape(1.0).robot(1, 5.0, 5.0).threat(1.0, 5.0).build());
+TEST(WorldKinematics, GivenARobotBeyondTheDangerRadius_WhenEscapedLongEnough_ThenTheRunEndsEscaped) {
+  World w(ScenarioBuilder().arena(60, 10).danger_radius(10.0).end_after_escape(1.0).robot(1, 5.0, 5.0).threat(1.0, 5.0).build());
   bool escaped_seen = false;
   int steps = 0;
   while (!w.finished() && steps < 1000) {

@@ -69,7 +69,7 @@ struct RunInfo {
   Arena arena;
   double dt_s = 0.0;
   double t_max_s = 0.0;
-  double safe_distance = 0.0;  ///< d_s [m], used for the escape metrics
+  double danger_radius = 0.0;  ///< the scenario's safe_distance, the metric's success radius [m] (not the agent's d_s)
   double sensing_range = 0.0;  ///< R_s [m]
   double robot_radius = 0.0;   ///< [m]
   double max_speed = 0.0;      ///< V_max enforced by the world [m/s]
@@ -125,8 +125,8 @@ struct WorldState {
   std::vector<RobotState> robots;           ///< sorted by id
   std::vector<ObstaclePosition> moving_obstacles;
   std::vector<WorldEvent> events;           ///< what happened during this step
-  /// The world's judgment: every robot not lost is at least d_s from every
-  /// threat that has appeared (docs/runs.md, "Metrics").
+  /// The world's judgment: every robot not lost is at least the danger
+  /// radius from every threat that has appeared (docs/runs.md, "Metrics").
   bool escaped = false;
 };
 

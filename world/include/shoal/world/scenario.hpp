@@ -27,7 +27,10 @@ struct Scenario {
   double dt = 0.1;             ///< control period [s]
   double t_max = 120.0;        ///< [s]
   double end_after_escape = 10.0;  ///< run on this long once escaped [s]
-  double safe_distance = 20.0; ///< a robot this far from every threat is safe; all safe = escaped [m]
+  /// The success radius of the metric (scenario key `safe_distance`): a robot
+  /// this far from every threat is safe; all safe = escaped [m]. Not the
+  /// agent's d_s (forces.safe_distance), which is how far its Escape robot flees.
+  double danger_radius = 20.0;
   double sensing_range = 8.0;  ///< R_s [m]
   double robot_radius = 0.2;   ///< [m]
   double max_speed = 1.4;      ///< V_max enforced by the world [m/s]
