@@ -54,7 +54,7 @@ struct ParamGroup {
 };
 std::span<const ParamGroup> param_groups();
 
-/// "[0, 1]", "(0, inf)", "odd in [3, 401]", "true, false", "hold, separate".
+/// "[0, 1]", "(0, inf]" (as errors name the range), "true, false", "hold, separate".
 std::string range_text(const ParamField& f);
 /// The field's current value as params.yaml writes it.
 std::string value_text(const ParamField& f);

@@ -1,7 +1,9 @@
 #pragma once
-// Every parameter of the algorithm, the paper's and the ones it leaves open,
-// with documented defaults (docs/algorithm.md, "Parameters"). Loaded once, validated once;
-// no per-step state lives here.
+// Every parameter of the algorithm, the paper's and the ones it leaves open.
+// The initialisers below are the defaults; key, unit, range, kind and meaning
+// of each are in the parameter registry (agent/src/param_registry.cpp), which
+// a new member needs one line in (docs/parameters.md). Loaded once, validated
+// once; no per-step state lives here.
 
 #include <string>
 
