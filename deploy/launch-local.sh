@@ -91,7 +91,7 @@ fi
 # written (the world's check above prints the scenario's file:line: field: reason).
 params_args=()
 [[ -n $params ]] && params_args=(--params "$params")
-effective_params=$("$SHOAL_BIN/shoal-agent" "${params_args[@]}" --print-params --log-level error) \
+effective_params=$("$SHOAL_BIN/shoal-agent" "${params_args[@]}" --print-params-canonical --log-level error) \
   || die_usage "the agents refused the parameters ${params:-(defaults)}"
 
 if [[ -z $domain ]]; then

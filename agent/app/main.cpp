@@ -31,8 +31,9 @@ int run(int argc, char** argv) {
   int debug_every = 10;
   std::string record_views;
   bool print_params = false;
+  bool print_params_canonical = false;
   bool print_params_markdown = false;
-  app.add_option("--id", id, "robot id (as in the scenario); required unless --print-params[-markdown]");
+  app.add_option("--id", id, "robot id (as in the scenario); required unless --print-params*");
   app.add_option("--params", params_file, "algorithm parameters (YAML); defaults when absent")
       ->check(CLI::ExistingFile);
   app.add_option("--method", method_name, std::string("controller: ") + std::string(agent::method_names()))
@@ -44,6 +45,8 @@ int run(int argc, char** argv) {
   app.add_option("--record-views", record_views, "write every received view to this CSV file");
   app.add_flag("--print-params", print_params,
                "print the effective parameters as commented YAML and exit (without --params: deploy/params/default.yaml)");
+  app.add_flag("--print-params-canonical", print_params_canonical,
+               "print the effective parameters in canonical form (the text params_sha256 digests) and exit");
   app.add_flag("--print-params-markdown", print_params_markdown,
                "print the parameter reference (docs/parameters.md) with the effective values and exit");
   double start_timeout_s = agent_app::AgentConfig{}.start_timeout_s;
@@ -74,12 +77,16 @@ int run(int argc, char** argv) {
     std::cout << agent::to_commented_yaml(config.params);
     return dds::kExitOk;
   }
+  if (print_params_canonical) {
+    std::cout << agent::to_canonical_yaml(config.params);
+    return dds::kExitOk;
+  }
   if (print_params_markdown) {
     std::cout << agent::params_markdown(config.params);
     return dds::kExitOk;
   }
   if (app.count("--id") == 0) {
-    std::cerr << "--id is required (unless --print-params or --print-params-markdown)\n" << dds::usage_text(app, "--id");
+    std::cerr << "--id is required (unless --print-params, --print-params-canonical or --print-params-markdown)\n" << dds::usage_text(app, "--id");
     return dds::kExitUsage;
   }
   config.id = id;
