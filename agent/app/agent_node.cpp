@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "shoal/agent/params_io.hpp"
+#include "shoal/agent/world_agreement.hpp"
 #include "shoal/agent_app/convert.hpp"
 #include "shoal/contract/topics.hpp"
 #include "shoal/contract/wire_limits.hpp"
@@ -158,10 +159,19 @@ void AgentNode::answer_views(fdds::DataReader* reader) {
       }
       continue;
     }
+    if (session_.state() == dds::AgentSession::State::Refused) return;
     const SensorView view = from_wire(sample);
     ++views_;
     if (session_.view_arrived()) {
       spdlog::info("first view: step {}, at ({:.3f}, {:.3f})", view.step, view.self.x, view.self.y);
+      // The controller plans with its own R_s and V_max, the world senses and
+      // clamps with the scenario's: with two values of one quantity, refuse.
+      const std::string why = agent::disagreement_with_world(config_.params, sample.sensing_range(), sample.max_speed());
+      if (!why.empty()) {
+        spdlog::error("refusing to run: the parameters and the world disagree: {}; make them equal", why);
+        session_.refuse();
+        return;
+      }
     }
     if (recorder_) recorder_->record(view);
     wire::Command answer = to_wire(controller_->step(view));

@@ -75,7 +75,8 @@ int run(int argc, char** argv) {
 
   return dds::run_guarded([&] {
     world_app::AgentInbox inbox(ids);
-    world_app::WorldBus bus(ids, dds::participant_options(common, topics::kWorldParticipant), inbox);
+    const world_app::EnforcedLimits limits{world->scenario().sensing_range, world->scenario().max_speed};
+    world_app::WorldBus bus(ids, limits, dds::participant_options(common, topics::kWorldParticipant), inbox);
     // First signal: end the run (end markers, linger). Second: stop lingering.
     std::atomic<bool> abort_linger{false};
     const auto handler = stop_signal.on_stop([&inbox, &abort_linger](int sig) {

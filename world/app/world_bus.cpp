@@ -92,9 +92,12 @@ class WorldBus::AgentLink : public fdds::DataReaderListener, public fdds::DataWr
   AgentInbox& inbox_;
 };
 
-WorldBus::WorldBus(const std::vector<std::uint32_t>& robot_ids, const dds::ParticipantOptions& participant,
-                   AgentInbox& inbox)
+WorldBus::WorldBus(const std::vector<std::uint32_t>& robot_ids, const EnforcedLimits& limits,
+                   const dds::ParticipantOptions& participant, AgentInbox& inbox)
     : robot_ids_(robot_ids) {
+  // Every view carries them; to_wire() fills every other field of the buffer.
+  view_buffer_.sensing_range(limits.sensing_range);
+  view_buffer_.max_speed(limits.max_speed);
   participant_ = std::make_unique<dds::Participant>(participant);
   auto* state = participant_->topic<wire::WorldStatePubSubType>(topics::kWorldState);
   auto* run = participant_->topic<wire::RunInfoPubSubType>(topics::kRunInfo);

@@ -21,11 +21,18 @@
 
 namespace shoal::world_app {
 
+/// R_s and V_max as the world enforces them (the scenario's); every view
+/// carries them so an agent can refuse parameters that say otherwise.
+struct EnforcedLimits {
+  double sensing_range = 0.0;  ///< [m]
+  double max_speed = 0.0;      ///< [m/s]
+};
+
 class WorldBus {
  public:
   /// @throws dds::DdsError at set-up
-  WorldBus(const std::vector<std::uint32_t>& robot_ids, const dds::ParticipantOptions& participant,
-           AgentInbox& inbox);
+  WorldBus(const std::vector<std::uint32_t>& robot_ids, const EnforcedLimits& limits,
+           const dds::ParticipantOptions& participant, AgentInbox& inbox);
   ~WorldBus();
   WorldBus(const WorldBus&) = delete;
   WorldBus& operator=(const WorldBus&) = delete;

@@ -23,6 +23,7 @@ std::optional<int> AgentSession::exit_code() const {
     case State::WorldLost:
     case State::StartTimedOut: return kExitFailure;
     case State::Interrupted: return kExitInterrupted;
+    case State::Refused: return kExitUsage;
   }
   return kExitFailure;
 }
@@ -64,6 +65,11 @@ bool AgentSession::world_lost() {
 void AgentSession::interrupt() {
   std::lock_guard lock(mutex_);
   if (!over()) become(State::Interrupted);
+}
+
+void AgentSession::refuse() {
+  std::lock_guard lock(mutex_);
+  if (!over()) become(State::Refused);
 }
 
 void AgentSession::wait_for_first_view(std::chrono::duration<double> start_timeout, std::chrono::milliseconds period,

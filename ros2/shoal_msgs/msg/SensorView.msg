@@ -8,6 +8,10 @@ uint32 robot_id
 int64 step
 float64 time_s
 float64 dt_s
+# R_s and V_max as the world enforces them (the scenario's): an agent whose
+# own parameters say otherwise refuses to run.
+float64 sensing_range
+float64 max_speed
 Arena arena
 Pose self
 SensedRobot[] robots

@@ -54,6 +54,19 @@ TEST(AgentSession, GivenTheWorldLeavesAfterItWasSeenThenTheWorldIsLostWithExitOn
   EXPECT_EQ(s.exit_code(), kExitFailure);
 }
 
+TEST(AgentSession, GivenTheFirstViewDisagreesWithTheParametersWhenRefusedThenItEndsWithExitTwo) {
+  AgentSession s;
+  s.world_matched();
+  EXPECT_TRUE(s.view_arrived());
+  s.refuse();
+  EXPECT_EQ(s.state(), State::Refused);
+  EXPECT_EQ(s.exit_code(), kExitUsage);
+  EXPECT_EQ(s.wait_until_over(), kExitUsage);
+  s.end_marker_arrived();  // the first terminal state wins
+  EXPECT_EQ(s.state(), State::Refused);
+  EXPECT_FALSE(s.world_left());
+}
+
 TEST(AgentSession, GivenAWriterLeavesBeforeTheWorldWasSeenThenNothingEnds) {
   const AgentSession s;
   EXPECT_FALSE(s.world_left());

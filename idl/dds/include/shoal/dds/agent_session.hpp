@@ -5,6 +5,8 @@
 //   WaitingForWorld --first view--> Answering --end marker--> Ended      (exit 0)
 //         |                             \------world left---> WorldLost  (exit 1)
 //         \--start timeout--> StartTimedOut (exit 1)
+//   WaitingForWorld or Answering --refuse()--> Refused (exit 2: the first view
+//                                  says the agent's parameters do not fit the world)
 //   any state before the end --stop()--> Interrupted (exit 130)
 //
 // The first terminal state wins. Thread-safe: DDS callbacks report events,
@@ -21,7 +23,7 @@ namespace shoal::dds {
 
 class AgentSession {
  public:
-  enum class State { WaitingForWorld, Answering, Ended, WorldLost, StartTimedOut, Interrupted };
+  enum class State { WaitingForWorld, Answering, Ended, WorldLost, StartTimedOut, Interrupted, Refused };
 
   State state() const;
   /// The world's writer of this agent's sensor topic was matched at least once.
@@ -43,6 +45,9 @@ class AgentSession {
   bool world_lost();
   /// stop(): Interrupted, unless the session is already over.
   void interrupt();
+  /// The agent will not run in this world (its parameters disagree with what
+  /// the world enforces): Refused, unless the session is already over.
+  void refuse();
 
   /// Calls `announce` (without the session's lock) every `period` while
   /// waiting for the first view; past `start_timeout` (zero: wait forever)
