@@ -86,7 +86,8 @@ void AgentNode::rejoin_if_handshake_stalled() {
 void AgentNode::stop() { session_.interrupt(); }
 
 int AgentNode::run() {
-  wire::Command announce = hello(config_.id, method_name_, params_digest_);
+  wire::Command announce =
+      hello(config_.id, method_name_, params_digest_, config_.params.sensing_range, config_.params.max_speed);
   session_.wait_for_first_view(std::chrono::duration<double>(config_.start_timeout_s), kHelloPeriod, [&] {
     rejoin_if_handshake_stalled();  // before the first view only: nothing is lost
     cmd_writer_->write(&announce);

@@ -36,13 +36,16 @@ wire::Command to_wire(const Command& c) {
   return w;
 }
 
-wire::Command hello(std::uint32_t robot_id, const std::string& method, const std::string& params_sha256) {
+wire::Command hello(std::uint32_t robot_id, const std::string& method, const std::string& params_sha256,
+                    double sensing_range, double max_speed) {
   wire::Command w;
   w.kind(wire::COMMAND_HELLO);
   w.robot_id(robot_id);
   w.step(-1);
   w.method(method);
   w.params_sha256(params_sha256);
+  w.sensing_range(sensing_range);
+  w.max_speed(max_speed);
   return w;
 }
 

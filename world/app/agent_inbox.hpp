@@ -31,6 +31,8 @@ std::string to_string(const WriterId& writer);
 struct Hello {
   std::string method;
   std::string params_sha256;
+  double sensing_range = 0.0;  ///< R_s in the agent's parameters [m]
+  double max_speed = 0.0;      ///< V_max in the agent's parameters [m/s]
 };
 
 /// How a hello or command from some writer was taken.

@@ -57,7 +57,7 @@ class WorldBus::AgentLink : public fdds::DataReaderListener, public fdds::DataWr
           continue;
         }
         spdlog::debug("hello from agent {} ({}, params {})", id_, sample.method(), sample.params_sha256());
-        admission = inbox_.post_hello(index_, writer, Hello{sample.method(), sample.params_sha256()});
+        admission = inbox_.post_hello(index_, writer, Hello{sample.method(), sample.params_sha256(), sample.sensing_range(), sample.max_speed()});
       } else {
         admission = inbox_.post_command(index_, writer, from_wire(sample));
       }

@@ -20,10 +20,18 @@ Clock::duration to_clock(double seconds) {
   return std::chrono::duration_cast<Clock::duration>(Seconds(seconds));
 }
 
-/// The method and parameter digest all agents reported ("mixed" if they differ).
-void agree_on_agents(const std::vector<std::optional<Hello>>& hellos, LoopResult& result) {
+/// The method and parameter digest all agents reported ("mixed" if they
+/// differ); a warning for each agent whose R_s or V_max is not the
+/// scenario's (the agent refuses to run at its first view).
+void agree_on_agents(const world::World& world, const std::vector<std::optional<Hello>>& hellos, LoopResult& result) {
+  const auto& sc = world.scenario();
   for (std::size_t i = 0; i < hellos.size(); ++i) {
     const Hello& h = *hellos[i];
+    if (h.sensing_range != sc.sensing_range || h.max_speed != sc.max_speed) {
+      spdlog::warn("agent {}: its parameters say sensing_range {} m, max_speed {} m/s; the scenario {} m, {} m/s: "
+                   "it will refuse to run",
+                   world.robot_id(i), h.sensing_range, h.max_speed, sc.sensing_range, sc.max_speed);
+    }
     if (i == 0) {
       result.method = h.method;
       result.params_sha256 = h.params_sha256;
@@ -50,7 +58,7 @@ bool start_barrier(world::World& world, AgentInbox& inbox, const LoopOptions& op
   }
   result.start_wait_s = Seconds(Clock::now() - begin).count();
   if (ready) {
-    agree_on_agents(inbox.hellos(), result);
+    agree_on_agents(world, inbox.hellos(), result);
     spdlog::info("all {} agents ready after {:.2f} s (method {}, params {})", world.robot_count(),
                  result.start_wait_s, result.method, result.params_sha256);
     return true;

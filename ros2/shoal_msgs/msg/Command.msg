@@ -16,3 +16,7 @@ int32 hierarchy
 float64 alpha_attraction
 string method
 string params_sha256
+# Hello only (0 in a step command): R_s and V_max in the agent's parameters,
+# so the world can warn when they are not the scenario's.
+float64 sensing_range
+float64 max_speed

@@ -2,7 +2,8 @@
 # The agents' R_s must be the scenario's: every view carries what the world
 # enforces, and an agent whose parameters say otherwise refuses at its first
 # view (exit 2, naming both values) instead of planning with a range the
-# world does not sense. The world counts the refusers lost and ends the run;
+# world does not sense. Each hello carries the agent's values, so the world
+# warns at the start barrier; it counts the refusers lost and ends the run;
 # the launcher fails; nothing is left running.
 set -uo pipefail
 source "$(dirname "$0")/../lib.sh"
@@ -41,5 +42,7 @@ for id in 1 2; do
   grep -qF "refusing to run: the parameters and the world disagree: sensing_range: 7 m in the agent's parameters, 8 m in the scenario" "$log" \
     || shoal_fail "agent $id did not refuse naming both values: $(grep -i -m3 'error\|refus' "$log")"
   grep -qE "agent-$id exited with 2 " "$dir/launch.log" || shoal_fail "agent $id did not exit 2: $(grep "agent-$id" "$dir/launch.log")"
+  grep -qF "agent $id: its parameters say sensing_range 7 m, max_speed 1.4 m/s; the scenario 8 m, 1.4 m/s: it will refuse to run" \
+    "$dir/run/logs/world.log" || shoal_fail "the world did not warn about agent $id: $(grep -m3 warn "$dir/run/logs/world.log")"
 done
-shoal_pass "both agents refused R_s 7 m against the scenario's 8 m (exit 2); the launcher failed; nothing left"
+shoal_pass "the world warned and both agents refused R_s 7 m against the scenario's 8 m (exit 2); the launcher failed; nothing left"

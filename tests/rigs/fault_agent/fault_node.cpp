@@ -70,7 +70,8 @@ void FaultNode::stop() { session_.interrupt(); }
 int FaultNode::run() {
   // The hello of shoal-agent with the proposed method and these parameters,
   // so the world sees nothing unusual before the first view.
-  wire::Command announce = agent_app::hello(config_.id, "shoal", agent::params_sha256(config_.params));
+  wire::Command announce = agent_app::hello(config_.id, "shoal", agent::params_sha256(config_.params),
+                                            config_.params.sensing_range, config_.params.max_speed);
   session_.wait_for_first_view(std::chrono::duration<double>(config_.start_timeout_s), kHelloPeriod,
                                [&] { cmd_writer_->write(&announce); });
   if (session_.state() == dds::AgentSession::State::StartTimedOut) {

@@ -130,13 +130,15 @@ TEST(WireRoundTrip, GivenACommandWithAnUnknownModeWhenReceivedThenItsSpeedIsInva
   EXPECT_TRUE(std::isnan(r.speed));
 }
 
-TEST(WireRoundTrip, GivenAHelloWhenSentThenMethodAndDigestArrive) {
-  wire::Command w = agent_app::hello(5, "proposed", "ab12");
+TEST(WireRoundTrip, GivenAHelloWhenSentThenMethodDigestAndTheAgentsLimitsArrive) {
+  wire::Command w = agent_app::hello(5, "proposed", "ab12", 7.5, kThird);
   const wire::Command r = through_cdr<wire::CommandPubSubType>(w);
   EXPECT_EQ(r.kind(), wire::COMMAND_HELLO);
   EXPECT_EQ(r.robot_id(), 5u);
   EXPECT_EQ(r.method(), "proposed");
   EXPECT_EQ(r.params_sha256(), "ab12");
+  EXPECT_EQ(r.sensing_range(), 7.5);
+  EXPECT_EQ(r.max_speed(), kThird);
 }
 
 TEST(WireRoundTrip, GivenAWorldStateWhenTheWorldSendsItThenTheObserverReadsEveryField) {

@@ -17,7 +17,8 @@ namespace shoal::agent_app {
 /// An unknown mode on the wire reads as Align (the world never sends one).
 SensorView from_wire(const wire::SensorView& w);
 wire::Command to_wire(const Command& c);
-wire::Command hello(std::uint32_t robot_id, const std::string& method, const std::string& params_sha256);
+wire::Command hello(std::uint32_t robot_id, const std::string& method, const std::string& params_sha256,
+                    double sensing_range, double max_speed);
 wire::DebugFrame to_wire(std::uint32_t robot_id, std::int64_t step, const agent::DebugSnapshot& s);
 
 }  // namespace shoal::agent_app
