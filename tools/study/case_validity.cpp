@@ -13,6 +13,12 @@
 namespace shoal::study {
 namespace {
 
+// A beside_swarm threat has no position until it appears.
+bool placed_when_it_appears(const world::Scenario& s, std::size_t k) {
+  return k < s.threat_placements.size() && s.threat_placements[k].has_value();
+}
+
+
 // Margins of the checks [m]: a robot's body clear of static obstacles by
 // this much, threats clear of robots' bodies and of obstacles, a moving
 // obstacle clear of every robot when the run starts.
@@ -20,7 +26,7 @@ constexpr double kObstacleClearance = 0.5;
 constexpr double kThreatClearance = 1.0;
 constexpr double kMovingClearance = 2.0;
 // Ground counts as free when a robot body fits with this margin; as safe when
-// it is also this much beyond the safe distance of every threat.
+// it is also this much beyond the danger radius of every threat.
 constexpr double kFreeMargin = 0.3;
 constexpr double kSafeMargin = 1.0;
 constexpr double kCell = 1.0;  // grid of the room check [m]
@@ -29,7 +35,7 @@ bool is_static(const ObstacleInfo& o) { return o.vx == 0.0 && o.vy == 0.0; }
 
 // Cells of a kCell grid over the arena that a robot could stand on
 // (moving obstacles ignored: they pass), and those beyond every threat's
-// safe distance.
+// danger radius.
 struct Grid {
   int nx = 0, ny = 0;
   std::vector<std::uint8_t> free, safe;
@@ -68,8 +74,10 @@ Grid make_grid(const world::Scenario& s) {
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       if (!g.safe[g.at(i, j)]) continue;
-      for (const auto& t : s.threats) {
-        if (std::hypot(g.cx(i) - t.x, g.cy(j) - t.y) < s.safe_distance + kSafeMargin) {
+      for (std::size_t k = 0; k < s.threats.size(); ++k) {
+        const auto& t = s.threats[k];
+        if (placed_when_it_appears(s, k)) continue;
+        if (std::hypot(g.cx(i) - t.x, g.cy(j) - t.y) < s.danger_radius + kSafeMargin) {
           g.safe[g.at(i, j)] = 0;
           break;
         }
@@ -148,7 +156,9 @@ CaseValidity check_case(const world::Scenario& s) {
     }
   }
   bool sensed = false;
-  for (const auto& t : s.threats) {
+  for (std::size_t k = 0; k < s.threats.size(); ++k) {
+    const auto& t = s.threats[k];
+    if (placed_when_it_appears(s, k)) continue;  // the world keeps it clear of walls and obstacles
     for (const auto& r : s.robots) {
       const double d = std::hypot(r.x - t.x, r.y - t.y);
       if (t.appear_at_s == 0.0 && d <= s.sensing_range) sensed = true;
@@ -170,8 +180,8 @@ CaseValidity check_case(const world::Scenario& s) {
   v.room_needed_m2 = static_cast<double>(s.robots.size()) * kRoomPerRobot;
   v.room_m2 = reachable_room(s);
   if (v.room_m2 < v.room_needed_m2) {
-    fail(fmt::format("{:.0f} m^2 of reachable ground beyond the safe distance of {} m, the swarm needs {:.0f}", v.room_m2,
-                     s.safe_distance, v.room_needed_m2));
+    fail(fmt::format("{:.0f} m^2 of reachable ground beyond the danger radius of {} m, the swarm needs {:.0f}", v.room_m2,
+                     s.danger_radius, v.room_needed_m2));
   }
   return v;
 }

@@ -130,13 +130,15 @@ TEST(WireRoundTrip, GivenACommandWithAnUnknownModeWhenReceivedThenItsSpeedIsInva
   EXPECT_TRUE(std::isnan(r.speed));
 }
 
-TEST(WireRoundTrip, GivenAHelloWhenSentThenMethodAndDigestArrive) {
-  wire::Command w = agent_app::hello(5, "proposed", "ab12");
+TEST(WireRoundTrip, GivenAHelloWhenSentThenMethodDigestAndTheAgentsLimitsArrive) {
+  wire::Command w = agent_app::hello(5, "proposed", "ab12", 7.5, kThird);
   const wire::Command r = through_cdr<wire::CommandPubSubType>(w);
   EXPECT_EQ(r.kind(), wire::COMMAND_HELLO);
   EXPECT_EQ(r.robot_id(), 5u);
   EXPECT_EQ(r.method(), "proposed");
   EXPECT_EQ(r.params_sha256(), "ab12");
+  EXPECT_EQ(r.sensing_range(), 7.5);
+  EXPECT_EQ(r.max_speed(), kThird);
 }
 
 TEST(WireRoundTrip, GivenAWorldStateWhenTheWorldSendsItThenTheObserverReadsEveryField) {
@@ -198,7 +200,7 @@ TEST(WireRoundTrip, GivenRunInfoWhenSentThenTheObserverGetsTheScenarioAsRun) {
   info.arena = {70.0, 60.5};
   info.dt_s = 0.1;
   info.t_max_s = 120.0;
-  info.safe_distance = 40.0;
+  info.danger_radius = 40.0;
   info.sensing_range = 8.0;
   info.robot_radius = 0.2;
   info.max_speed = 1.4;
