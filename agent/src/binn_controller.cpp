@@ -97,7 +97,16 @@ Command BinnController::step(const SensorView& view) {
     // the newest alarm leads: the hand-off it did not see happen, and no
     // hand-off to robots that turned Escape at the same step as it did but
     // have a higher id (else all of them hand over to each other at once)
-    mode_ = modes_.sees_newer_escape(escape_step_, view.robot_id) ? Mode::Follow : Mode::Escape;
+    // of two leaders that cannot tell which turned later, the one still
+    // fleeing leads and the one at rest on its safe ground hands over; both
+    // moving or both at rest: the lower id leads
+    const auto yields_to = [&](std::uint32_t id) {
+      const auto v = motion_.velocity(id);
+      const bool own_moving = last_speed_ > kMovingSpeed;
+      if (v && (v->norm() > kMovingSpeed) != own_moving) return !own_moving;
+      return id < view.robot_id;
+    };
+    mode_ = modes_.sees_newer_escape(escape_step_, view.robot_id, yields_to) ? Mode::Follow : Mode::Escape;
   }
   const std::int32_t index_before = hierarchy_;
   hierarchy_ = hierarchy_index(mode_, view.robots, hierarchy_);
@@ -125,6 +134,7 @@ Command BinnController::step(const SensorView& view) {
   c.step = view.step;
   c.heading = heading_;
   c.speed = speed_from_force(magnitude, params_.max_speed);
+  last_speed_ = c.speed;
   c.mode = mode_;
   c.hierarchy = hierarchy_;
   c.alpha_attraction = alpha_A_;

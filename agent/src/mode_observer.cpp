@@ -22,7 +22,11 @@ ModeInputs ModeObserver::observe(const SensorView& view) {
   for (const auto& r : view.robots) {
     if (r.mode == Mode::Escape) {
       escape_in_view_.push_back(r.id);
-      escape_since_.try_emplace(r.id, view.step - 1);
+      // the turn is seen when the previous view showed it in another mode;
+      // a robot first seen already in Escape turned at some step before
+      const auto shown = last_seen_modes_.find(r.id);
+      const bool seen_turn = shown != last_seen_modes_.end() && shown->second != Mode::Escape;
+      escape_since_.try_emplace(r.id, EscapeSince{view.step - 1, seen_turn});
     } else {
       escape_since_.erase(r.id);  // a later Escape spell is a new one
     }
@@ -42,11 +46,18 @@ ModeInputs ModeObserver::observe(const SensorView& view) {
   return in;
 }
 
-bool ModeObserver::sees_newer_escape(std::int64_t own_escape_step, std::uint32_t own_id) const {
+bool ModeObserver::sees_newer_escape(std::int64_t own_escape_step, std::uint32_t own_id,
+                                     const std::function<bool(std::uint32_t)>& yields_to) const {
   for (const auto id : escape_in_view_) {
     const auto since = escape_since_.find(id);
     if (since == escape_since_.end()) continue;
-    if (since->second > own_escape_step || (since->second == own_escape_step && id < own_id)) return true;
+    const EscapeSince& e = since->second;
+    if (e.seen_turn) {
+      if (e.step > own_escape_step || (e.step == own_escape_step && id < own_id)) return true;
+    } else if (e.step >= own_escape_step) {
+      // first seen in Escape after this robot turned: it may be older or newer
+      if (yields_to ? yields_to(id) : id < own_id) return true;
+    }
   }
   return false;
 }

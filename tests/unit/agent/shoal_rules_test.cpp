@@ -305,6 +305,39 @@ TEST(NewestEscapeLeads, GivenTwoFollowersTurningEscapeAtTheSameStep_WhenTheyThen
   }
 }
 
+TEST(NewestEscapeLeads, GivenALeaderAtRestThatFirstSeesAMovingEscapeRobot_WhenNeitherSawTheOtherTurn_ThenTheOneAtRestHandsOver) {
+  const auto observer_with = [](std::uint32_t other, double x_then, double x_now) {
+    ModeObserver obs(8.0, 1.0, true);
+    obs.observe(SensorViewBuilder().step(50).at(10.0, 10.0).robot(other, x_then, 10.0, Mode::Escape, 1).build());
+    obs.observe(SensorViewBuilder().step(51).at(10.0, 10.0).robot(other, x_now, 10.0, Mode::Escape, 1).build());
+    return obs;
+  };
+  // first seen already in Escape at step 50, after this robot turned (at 20): who turned later is unknown
+  const auto obs = observer_with(7, 16.0, 16.0);
+  EXPECT_TRUE(obs.sees_newer_escape(20, 9));   // default: the lower id (7) leads
+  EXPECT_FALSE(obs.sees_newer_escape(20, 3));
+  EXPECT_TRUE(obs.sees_newer_escape(20, 3, [](std::uint32_t) { return true; }));  // the tie-break decides
+  // a robot it saw in Escape before it turned itself is older, whatever the tie-break
+  EXPECT_FALSE(obs.sees_newer_escape(55, 9, [](std::uint32_t) { return true; }));
+
+  // in the controller: robot 1, at rest on safe ground, meets robot 7 still fleeing
+  AgentParams p;
+  BinnController c(p, RatioRule::Neurodynamic);
+  EXPECT_EQ(c.step(SensorViewBuilder().id(1).step(0).at(40.5, 40.5).threat(36.0, 36.0).build()).mode, Mode::Escape);
+  Pose at{40.5, 40.5, 0.0};
+  Command cmd;
+  for (int k = 1; k < 400; ++k) {
+    cmd = c.step(SensorViewBuilder().id(1).step(k).at(at.x, at.y).build());
+    at.x += 0.1 * cmd.speed * std::cos(cmd.heading);
+    at.y += 0.1 * cmd.speed * std::sin(cmd.heading);
+  }
+  ASSERT_EQ(cmd.mode, Mode::Escape);
+  ASSERT_LT(cmd.speed, 0.2) << "it has reached safe ground";
+  c.step(SensorViewBuilder().id(1).step(400).at(at.x, at.y).robot(7, at.x + 6.0, at.y, Mode::Escape, 1).build());
+  cmd = c.step(SensorViewBuilder().id(1).step(401).at(at.x, at.y).robot(7, at.x + 5.9, at.y + 0.1, Mode::Escape, 1).build());
+  EXPECT_EQ(cmd.mode, Mode::Follow) << "at rest, it hands over to the moving robot 7 although its own id is lower";
+}
+
 // ---- flee_alarm_places --------------------------------------------------------------------
 
 TEST(FleeAlarmPlaces, GivenANeighbourSeenTurningEscape_WhenObserved_ThenWhereItTurnedIsAnAlarmPlace) {

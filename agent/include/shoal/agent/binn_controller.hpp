@@ -86,6 +86,8 @@ class BinnController final : public Controller {
   std::unordered_set<std::uint32_t> seen_ids_; ///< every robot it has seen (rules.escape_distance_grows)
   std::optional<SensedThreat> flight_origin_;  ///< where it joined the escape (rules.flee_flight_origin)
   std::int64_t escape_step_ = 0;               ///< the step it last turned Escape (rules.newest_escape_leads)
+  double last_speed_ = 0.0;                    ///< the speed it last commanded [m/s]
+  static constexpr double kMovingSpeed = 0.2;  ///< faster than this a robot is moving, not at rest [m/s]
   std::optional<Eigen::Vector2d> towards_followed_;  ///< unit direction to the robots it last followed
   struct Course { Eigen::Vector2d from, direction; };
   std::optional<Course> escape_course_;        ///< rules.escape_towards_leader: set when it turns Escape from Follow

@@ -4,6 +4,7 @@
 // neighbours show now and showed at the previous step (tracked by marker id).
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -27,9 +28,12 @@ class ModeObserver {
 
   /// Whether a robot in the last observed view shows Escape and turned Escape
   /// later than `own_escape_step` (the step of the view in which this robot
-  /// turned), as far as this robot's sightings tell, or at the same step with
-  /// a lower id than `own_id` (rules.newest_escape_leads).
-  bool sees_newer_escape(std::int64_t own_escape_step, std::uint32_t own_id) const;
+  /// turned), as this robot saw it turn, or at the same step with a lower id
+  /// than `own_id` (rules.newest_escape_leads). A robot first seen already in
+  /// Escape after this robot turned may be older or newer: `yields_to(id)`
+  /// decides (by default the lower id leads), by what both robots can tell alike.
+  bool sees_newer_escape(std::int64_t own_escape_step, std::uint32_t own_id,
+                         const std::function<bool(std::uint32_t)>& yields_to = {}) const;
 
   /// Where it saw a neighbour turn Follow -> Escape: a threat that robot
   /// sensed appearing lies within R_s of there (rules.flee_alarm_places).
@@ -43,7 +47,11 @@ class ModeObserver {
   std::map<std::uint32_t, Mode> last_seen_modes_;  ///< what each tracked neighbour showed last step
   /// The step each neighbour turned Escape, as first seen: a view at step k
   /// shows the mode of the command of step k - 1.
-  std::map<std::uint32_t, std::int64_t> escape_since_;
+  struct EscapeSince {
+    std::int64_t step;  ///< the step it turned Escape; not seen_turn: the last step before it was first seen in Escape
+    bool seen_turn;     ///< the previous view showed it in another mode
+  };
+  std::map<std::uint32_t, EscapeSince> escape_since_;
   std::vector<std::uint32_t> escape_in_view_;  ///< Escape robots of the last view
   std::vector<SensedThreat> alarm_places_;
   double merge_distance_;
