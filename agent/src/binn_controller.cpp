@@ -68,8 +68,10 @@ BinnController::BinnController(const AgentParams& params, RatioRule rule)
 
 double BinnController::escape_distance() const {
   double d = params_.forces.safe_distance;
-  if (params_.rules.escape_distance_grows && seen_ids_.size() > 1) {
-    d += params_.forces.escape_distance_per_robot * static_cast<double>(seen_ids_.size() - 1);
+  // (seen_ids_ counts the others; the swarm it has seen includes itself)
+  const int swarm = static_cast<int>(seen_ids_.size()) + 1;
+  if (params_.rules.escape_distance_grows && swarm > params_.forces.escape_distance_swarm) {
+    d += params_.forces.escape_distance_per_robot * static_cast<double>(swarm - params_.forces.escape_distance_swarm);
   }
   return d;
 }

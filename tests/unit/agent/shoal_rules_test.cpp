@@ -159,16 +159,23 @@ TEST(InhibitionRule, GivenThreeNeighboursWithinTheBodyDistanceAndNoObstacle_When
 
 // ---- escape_distance_grows -------------------------------------------------------------
 
-TEST(EscapeDistanceRule, GivenAnEscapeRobotThatHasSeenFiveRobots_WhenTheRuleIsOn_ThenItsEscapeDistanceGrew) {
-  for (const bool grows : {false, true}) {
+TEST(EscapeDistanceRule, GivenAnEscapeRobotThatHasSeenItsSwarm_WhenTheRuleIsOn_ThenItsEscapeDistanceGrowsBeyondTheReferenceSize) {
+  struct Case {
+    bool grows;
+    int others;     // robots it sees besides itself
+    int reference;  // forces.escape_distance_swarm
+    int beyond;     // robots of its swarm beyond the reference
+  };
+  for (const Case k : {Case{false, 19, 13, 0}, Case{true, 5, 1, 5}, Case{true, 5, 13, 0}, Case{true, 19, 13, 7}}) {
     AgentParams p;
-    p.rules.escape_distance_grows = grows;
+    p.rules.escape_distance_grows = k.grows;
+    p.forces.escape_distance_swarm = k.reference;
     BinnController c(p, RatioRule::Neurodynamic);
-    auto b = SensorViewBuilder().step(0).at(20.5, 20.5).threat(15.0, 15.0);
-    for (std::uint32_t id = 2; id <= 6; ++id) b.robot(id, 20.5 + id, 22.5);
+    auto b = SensorViewBuilder().step(0).at(35.5, 35.5).threat(30.0, 30.0);
+    for (int i = 0; i < k.others; ++i) b.robot(static_cast<std::uint32_t>(i + 2), 32.5 + (i % 5) * 1.5, 37.5 + (i / 5) * 1.5);
     c.step(b.build());
-    const double want = p.forces.safe_distance + (grows ? 4 * p.forces.escape_distance_per_robot : 0.0);
-    EXPECT_DOUBLE_EQ(c.escape_distance(), want);
+    EXPECT_DOUBLE_EQ(c.escape_distance(), p.forces.safe_distance + k.beyond * p.forces.escape_distance_per_robot)
+        << k.grows << " " << k.others << " " << k.reference;
   }
 }
 

@@ -54,9 +54,11 @@ struct ShoalRules {
   /// activity alone, whose lowest values lie at walls and in corners.
   bool escape_to_safe_ground = true;
   /// The Escape robot's escape distance grows with the swarm it has seen
-  /// (forces.safe_distance + escape_distance_per_robot per robot beyond the
-  /// first): a longer swarm needs its head further away.
-  bool escape_distance_grows = false;
+  /// (forces.safe_distance + escape_distance_per_robot per robot, itself
+  /// included, beyond forces.escape_distance_swarm, the 13 robots d_s was
+  /// chosen for): a larger swarm needs its head further away. (Per robot
+  /// beyond the first, 13-robot swarms lost runs: moving 39 -> 34 of 40.)
+  bool escape_distance_grows = true;
 
   /// rules.escape_to_safe_ground: a robot remembers where it was when it
   /// joined the escape (turned Follow), and as an Escape robot keeps its
@@ -129,7 +131,7 @@ inline constexpr RuleSwitch kRuleSwitches[] = {
     {"escape_to_safe_ground", &ShoalRules::escape_to_safe_ground,
      "the Escape robot climbs towards safe ground (+E) instead of descending the threats' activity"},
     {"escape_distance_grows", &ShoalRules::escape_distance_grows,
-     "d_s grows with the robots the Escape robot has seen"},
+     "d_s grows with the swarm the Escape robot has seen, beyond forces.escape_distance_swarm robots"},
     {"flee_flight_origin", &ShoalRules::flee_flight_origin,
      "an Escape robot keeps its escape distance from where it joined the escape"},
     {"escape_keeps_distance", &ShoalRules::escape_keeps_distance,
