@@ -56,6 +56,11 @@ int generalize_command(const GeneralizeOptions& opt) {
     }
     header.seeds = *set;
     header.cases = opt.cases;
+    if (opt.first_case < 1 || opt.first_case - 1 + opt.cases > kMaxSeedSetCases) {
+      throw std::invalid_argument(fmt::format("--first-case: {} with {} cases goes past the set's {} cases",
+                                              opt.first_case, opt.cases, kMaxSeedSetCases));
+    }
+    header.first_case = opt.first_case;
     if (opt.families.empty()) {
       for (const auto f : layout_families()) header.families.emplace_back(to_string(f));
     } else {
@@ -79,13 +84,13 @@ int generalize_command(const GeneralizeOptions& opt) {
     header.overrides = agent::overrides_label(effective);
     header.engine = std::string(engine_fingerprint());
     for (const auto& f : header.families) {
-      add_runs(plan, generated_cases(f, opt.cases, first_seed(*set)), methods, base_of, {overrides});
+      add_runs(plan, generated_cases(f, opt.cases, first_seed(*set) + static_cast<std::uint64_t>(opt.first_case) - 1), methods, base_of, {overrides});
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "{}: {}\n", kWho, e.what());
     return 2;
   }
-  const std::uint64_t first = first_seed(header.seeds);
+  const std::uint64_t first = first_seed(header.seeds) + static_cast<std::uint64_t>(header.first_case) - 1;
   fmt::print(stderr, "{}: {} seeds {}-{}: {} families x {} methods x {} cases = {} runs\n", kWho, to_string(header.seeds),
              first, first + static_cast<std::uint64_t>(opt.cases) - 1, header.families.size(), header.methods.size(),
              opt.cases, plan.size());

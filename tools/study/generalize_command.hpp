@@ -12,6 +12,7 @@ namespace shoal::study {
 struct GeneralizeOptions {
   std::string seeds;               ///< "tuning" or "evaluation" (required: no default set)
   int cases = 20;                  ///< per family
+  int first_case = 1;              ///< the set's case to start at: seeds first_seed + first_case - 1 ...
   std::string families;            ///< comma-separated; empty: the six layout families
   std::string methods;             ///< comma-separated; empty: every method the agent library names
   std::filesystem::path out;

@@ -27,7 +27,7 @@ std::string mean_sd_cell(const MeanSd& m, int decimals) {
 }
 
 std::string seed_range(const GeneralizeHeader& h) {
-  const std::uint64_t first = first_seed(h.seeds);
+  const std::uint64_t first = first_seed(h.seeds) + static_cast<std::uint64_t>(h.first_case) - 1;
   return fmt::format("{}–{}", first, first + static_cast<std::uint64_t>(h.cases) - 1);
 }
 
@@ -217,6 +217,7 @@ ReportDocument generalize_document(const GeneralizeHeader& h, const std::vector<
   d.heading(2, "Reproduce");
   std::string cmd = fmt::format("shoal-study generalize --seeds {} --cases {} --families {} --methods {}",
                                 to_string(h.seeds), h.cases, joined(h.families), joined(h.methods));
+  if (h.first_case != 1) cmd += fmt::format(" --first-case {}", h.first_case);
   if (h.params_source != "built-in defaults") cmd += " --params " + h.params_source;
   if (!h.overrides.empty()) cmd += " --set " + h.overrides;
   d.code_block(cmd + " --out DIR");
@@ -227,7 +228,7 @@ std::string generalize_json(const GeneralizeHeader& h, const std::vector<General
   nlohmann::ordered_json j;
   j["study"] = "generalization";
   j["seed_set"] = std::string(to_string(h.seeds));
-  j["first_seed"] = first_seed(h.seeds);
+  j["first_seed"] = first_seed(h.seeds) + static_cast<std::uint64_t>(h.first_case) - 1;
   j["cases_per_family"] = h.cases;
   j["families"] = h.families;
   j["methods"] = h.methods;

@@ -22,7 +22,8 @@ namespace shoal::study {
 /// What was run: the report's header.
 struct GeneralizeHeader {
   SeedSet seeds = SeedSet::Tuning;
-  int cases = 0;                      ///< per family: seeds first_seed(seeds) .. + cases - 1
+  int cases = 0;                      ///< per family: seeds first_seed(seeds) + first_case - 1 .. + cases - 1
+  int first_case = 1;                 ///< the set's case the study starts at (1: its first seed)
   std::vector<std::string> families;
   std::vector<std::string> methods;
   std::string params_source;          ///< "built-in defaults" or the file given

@@ -109,6 +109,10 @@ int main(int argc, char** argv) {
   gen->add_option("--seeds", go.seeds, "tuning (case seeds 100001...) or evaluation (900001...: run once, after the last "
                                        "change)")->required()->check(CLI::IsMember({"tuning", "evaluation"}));
   gen->add_option("--cases", go.cases, "cases per family")->check(CLI::Range(1, 100000))->capture_default_str();
+  gen->add_option("--first-case", go.first_case,
+                  "start at this case of the seed set (e.g. 101: seeds first+100 ..), for seeds no earlier study ran")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   gen->add_option("--families", go.families, fmt::format("comma-separated, of: {} (default: the six generalization "
                                                          "families)", shoal::study::family_names()));
   gen->add_option("--methods", go.methods, "comma-separated methods (default: " + shoal::study::library_methods() + ")");

@@ -88,6 +88,12 @@ want=$("$SHOAL_BIN/shoal-sim" --help | sed -n 's/.*controller method: //p' | sed
   sed 's/^/clutter-100001 /')
 [[ $(cat "$WORK/plan.txt") == "$want" ]] || shoal_fail "the default methods are not shoal-sim's: $(tr '\n' ' ' <"$WORK/plan.txt")"
 shoal_pass "evaluation seeds 900001-... apart from the tuning ones; default methods = the library's"
+# --first-case starts further into a set: seeds no earlier study ran
+"$S" generalize --seeds evaluation --first-case 101 --cases 2 --families clutter --methods shoal --out "$WORK/eval" \
+  --dry-run >"$WORK/plan.txt" 2>/dev/null
+[[ $(cat "$WORK/plan.txt") == $'clutter-900101 shoal\nclutter-900102 shoal' ]] \
+  || shoal_fail "--first-case 101 is not seeds 900101-900102: $(cat "$WORK/plan.txt")"
+shoal_pass "--first-case 101: seeds 900101-900102"
 
 expect2() {
   local what=$1; shift
@@ -103,5 +109,6 @@ expect2 "unknown family" --seeds tuning --families nowhere --out "$WORK/y"
 grep -q "family 'nowhere' is not one of" "$WORK/bad.txt" || shoal_fail "unknown family: no message naming it"
 expect2 "unknown method" --seeds tuning --methods shoal,bogus --out "$WORK/y"
 expect2 "bad --set" --seeds tuning --set binn.nothing=1 --out "$WORK/y"
+expect2 "--first-case past the set" --seeds tuning --first-case 100000 --cases 2 --out "$WORK/y"
 [[ ! -e $WORK/y ]] || shoal_fail "bad input wrote a study directory"
 shoal_pass "bad input exits 2 and writes nothing"
