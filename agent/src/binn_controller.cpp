@@ -96,12 +96,11 @@ Command BinnController::step(const SensorView& view) {
     }
   }
   if (params_.rules.newest_escape_leads && mode_before == Mode::Escape) {
-    // the newest alarm leads: the hand-off it did not see happen, and no
-    // hand-off to robots that turned Escape at the same step as it did but
-    // have a higher id (else all of them hand over to each other at once)
-    // of two leaders that cannot tell which turned later, the one still
-    // fleeing leads and the one at rest on its safe ground hands over; both
-    // moving or both at rest: the lower id leads
+    // The newest alarm leads: the hand-off it did not see happen, and none
+    // to robots that turned at the same step with a higher id (else they all
+    // hand over to each other at once). Of two that cannot tell which turned
+    // later, the one still fleeing leads and the one at rest on its safe
+    // ground hands over; both moving or both at rest: the lower id.
     const auto yields_to = [&](std::uint32_t id) {
       const auto v = motion_.velocity(id);
       const bool own_moving = last_speed_ > kMovingSpeed;

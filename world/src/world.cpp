@@ -221,9 +221,11 @@ struct World::Impl {
     if (centroids.empty()) record_centroid();
     for (std::size_t k = 0; k < sc.threats.size(); ++k) {
       if (threat_placed[k] || !threat_active(k)) continue;
-      threat_placed[k] = true;
       const BesideSwarm* place = placement(k);
-      if (place == nullptr) continue;
+      if (place == nullptr) {
+        threat_placed[k] = true;
+        continue;
+      }
       const auto blocked = [&](Vec2 p) {
         for (const auto& o : obstacles) {
           if (disk_touches(o.placed, p, kThreatClearance)) return true;
@@ -233,6 +235,7 @@ struct World::Impl {
       const Vec2 p = place_beside_swarm(*place, swarm_course(*place), sc.arena, blocked);
       sc.threats[k].x = p.x;
       sc.threats[k].y = p.y;
+      threat_placed[k] = true;  // only now: its placeholder must not steer the course above
     }
   }
 

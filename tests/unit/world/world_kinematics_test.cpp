@@ -185,5 +185,17 @@ TEST(BesideSwarmThreat, GivenTheSameScenarioTwice_WhenRun_ThenTheThreatAppearsAt
   EXPECT_EQ(a.scenario().threats[1].y, b.scenario().threats[1].y);
 }
 
+TEST(BesideSwarmThreat, GivenASwarmAtRest_WhenTheThreatAppears_ThenItsCourseIsAwayFromTheThreatAlreadyThere) {
+  // the first threat is west of the swarm: "ahead" is east, and left is north
+  Scenario sc = ScenarioBuilder().arena(100, 100).robot(1, 50, 50).robot(2, 50, 52).threat(40, 51, 0.0).build();
+  sc.threats.push_back(ThreatInfo{50, 50, 0.5});
+  sc.threat_placements = {std::nullopt, BesideSwarm{3.0, 4.0, 3.0}};
+  World w(sc);
+  for (int k = 0; k < 6; ++k) advance_all(w, {std::nullopt, std::nullopt});
+  const auto& t = w.scenario().threats[1];
+  EXPECT_NEAR(t.x, 53.0, 1e-9);
+  EXPECT_NEAR(t.y, 51.0 + 1.0 + 4.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace shoal::world
