@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # replay.html in headless Debian Chromium: load it with #autotest (the page plays
-# itself, scrubs, toggles its controls and writes a self-check into the DOM),
+# itself, scrubs, toggles its controls and writes a self-check into the DOM, the
+# timeline of modes and alpha_A included),
 # take a screenshot, and FAIL on any JavaScript error, a blank canvas or a blank
 # screenshot. Negative controls (an injected error, a canvas that draws nothing,
 # a uniform PNG) prove that each check can fail.
@@ -173,6 +174,7 @@ echo "autotest: $result"
 [[ $(json_field "$result" 'd["ok"]') == True ]] || fail "autotest problems: $(json_field "$result" 'd.get("problems")') errors: $(json_field "$result" 'd.get("errors")')"
 [[ $(json_field "$result" 'len(d["errors"])') == 0 ]] || fail "JavaScript errors: $(json_field "$result" 'd["errors"]')"
 [[ $(json_field "$result" 'd["play_advanced"]') == True ]] || fail "playing did not advance the time"
+[[ $(json_field "$result" 'sum(d["timeline"]["mode_pixels"]) > 0') == True ]] || fail "the timeline shows no robots per mode"
 if grep -q 'CONSOLE.*Uncaught' "$work/err.txt"; then
   grep 'CONSOLE.*Uncaught' "$work/err.txt" >&2
   fail "uncaught JavaScript error in the console"
@@ -216,6 +218,7 @@ run_chromium --dump-dom "file://$work/blank.html#autotest" || true
 blank=$(autotest_result)
 [[ -n "$blank" && $(json_field "$blank" 'd["ok"]') == False ]] || fail "negative control: a blank canvas passed ($blank)"
 grep -q 'canvas is blank' <<<"$blank" || fail "negative control: blank canvas not named as such ($blank)"
+grep -q 'timeline not drawn' <<<"$blank" || fail "negative control: a timeline that draws nothing passed ($blank)"
 
 # (c) the PNG check must reject a uniform image.
 python3 - "$work/uniform.png" <<'PY'
