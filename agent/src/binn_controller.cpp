@@ -180,12 +180,13 @@ Eigen::Vector2d BinnController::safe_ground_force(const SensorView& view, Neural
   safe_.update(map, view.arena, dangers,
                SafeGroundParams{escape_distance(), f.safe_ground_wall_margin, f.safe_ground_reach_fraction});
   // (rules.escape_towards_leader: only the safe ground on its course, if any)
-  const bool keep_course = params_.rules.escape_towards_leader && escape_course_ &&
-                           std::any_of(safe_.cells().begin(), safe_.cells().end(),
-                                       [&](const Cell& c) { return on_course(map, c); });
-  for (const Cell& c : safe_.cells()) {
-    if (!keep_course || on_course(map, c)) g.set_input(c.ix, c.iy, E);
+  course_cells_.clear();
+  if (params_.rules.escape_towards_leader && escape_course_) {
+    for (const Cell& c : safe_.cells()) {
+      if (on_course(map, c)) course_cells_.push_back(c);
+    }
   }
+  for (const Cell& c : course_cells_.empty() ? safe_.cells() : course_cells_) g.set_input(c.ix, c.iy, E);
   stamp_border(map, -E);
   for (const auto& t : modes_.memory().threats()) map.set_point_input(t.x, t.y, -E);
   stamp_obstacles(map, view, -E);

@@ -91,6 +91,7 @@ class BinnController final : public Controller {
   std::optional<Eigen::Vector2d> towards_followed_;  ///< unit direction to the robots it last followed
   struct Course { Eigen::Vector2d from, direction; };
   std::optional<Course> escape_course_;        ///< rules.escape_towards_leader: set when it turns Escape from Follow
+  std::vector<Cell> course_cells_;             ///< the safe cells on that course, this step (kept to reuse its storage)
   std::optional<NeuralMap> arena_map_;         ///< Escape robot's map (lazily created)
   bool arena_settled_ = false;                 ///< safe ground: the arena map had its first long integration
   std::optional<NeuralMap> attraction_map_;    ///< Follow robot's local maps
