@@ -13,7 +13,7 @@ namespace shoal::agent {
 namespace {
 
 ShuntingParams shunting_params(const BinnParams& b) {
-  return ShuntingParams{b.A, b.B, b.D, b.mu, b.beta, b.sigma, b.cell_size, b.r0};
+  return ShuntingParams{b.A, b.B, b.D, b.mu, b.beta, b.sigma, b.cell_size, b.r0, b.float_local_maps};
 }
 
 double distance(const SensedRobot& r, const Pose& p) { return std::hypot(r.x - p.x, r.y - p.y); }
@@ -65,6 +65,10 @@ BinnController::BinnController(const AgentParams& params, RatioRule rule)
       alpha_A_(rule == RatioRule::Fixed ? params.adaptive.fixed_alpha_A : params.adaptive.initial_alpha_A),
       modes_(params.sensing_range, params.threat_memory_merge, params.rules.new_threat_in_range_only),
       follower_(params.rules, params.forces.desired_distance, params.binn.cell_size, params.sensing_range) {}
+
+double BinnController::body_reach() const {
+  return params_.rules.repulsion_bodies ? params_.forces.robot_obstacle_distance : -1.0;
+}
 
 double BinnController::escape_distance() const {
   double d = params_.forces.safe_distance;
@@ -221,17 +225,9 @@ Eigen::Vector2d BinnController::neighbour_repulsion(const SensorView& view, int&
   prepare_local_maps(view);
   NeuralMap& rep = *repulsion_map_;
   const double E = params_.binn.E, Rd = params_.forces.desired_distance;
-  close = 0;
-  for (const auto& r : view.robots) {
-    const double d = distance(r, view.self);
-    // Escape robots only: followers keep their own distance, and a leader
-    // that also gives way to them is held in place by its own swarm
-    if (d > 0.0 && d <= Rd && r.mode == Mode::Escape) {
-      ++close;
-      const bool body = params_.rules.repulsion_bodies && d <= params_.forces.robot_obstacle_distance;
-      rep.set_point_input(r.x, r.y, body ? -E : E);
-    }
-  }
+  // Escape robots only: followers keep their own distance, and a leader
+  // that also gives way to them is held in place by its own swarm
+  close = stamp_close_robots(rep, view, Rd, E, body_reach(), Mode::Escape);
   if (close == 0) return Eigen::Vector2d::Zero();
   for (const auto& t : view.threats) rep.set_point_input(t.x, t.y, E);
   stamp_obstacles(rep, view, -E);
@@ -290,22 +286,14 @@ Eigen::Vector2d BinnController::follow_force(const SensorView& view) {
   stamp_robot_bodies(att, view, params_.forces.robot_obstacle_distance, -E, targets);
   for (const auto& t : targets) att.set_point_input(t.x, t.y, E);  // eq. (10)
   if (place) set_point_or_towards(att, view.self, place->x(), place->y(), E);
-  int close = 0;
   std::vector<double> distances;
   distances.reserve(view.robots.size());
-  for (const auto& r : view.robots) {
-    const double d = distance(r, view.self);
-    distances.push_back(d);
-    if (d > 0.0 && d <= Rd) {
-      ++close;
-      // eq. (13), except that with rules.repulsion_bodies a robot nearer than
-      // robot_obstacle_distance is a body in the way (-E) here too: +E gives a
-      // gradient only a cell or two wide, so in a crowd two robots driven by
-      // repulsion alone closed in
-      const bool body = rules.repulsion_bodies && d <= params_.forces.robot_obstacle_distance;
-      rep.set_point_input(r.x, r.y, body ? -E : E);
-    }
-  }
+  for (const auto& r : view.robots) distances.push_back(distance(r, view.self));
+  // eq. (13), except that with rules.repulsion_bodies a robot nearer than
+  // robot_obstacle_distance is a body in the way (-E) here too: +E gives a
+  // gradient only a cell or two wide, so in a crowd two robots driven by
+  // repulsion alone closed in
+  const int close = stamp_close_robots(rep, view, Rd, E, body_reach());
   for (const auto& t : view.threats) rep.set_point_input(t.x, t.y, E);
   stamp_obstacles(att, view, -E);
   stamp_obstacles(rep, view, -E);
@@ -345,14 +333,7 @@ Eigen::Vector2d BinnController::follow_force(const SensorView& view) {
 Eigen::Vector2d BinnController::separation_force(const SensorView& view) {
   prepare_local_maps(view);
   NeuralMap& rep = *repulsion_map_;
-  int close = 0;
-  for (const auto& r : view.robots) {
-    const double d = distance(r, view.self);
-    if (d > 0.0 && d <= params_.forces.desired_distance) {
-      ++close;
-      rep.set_point_input(r.x, r.y, params_.binn.E);
-    }
-  }
+  const int close = stamp_close_robots(rep, view, params_.forces.desired_distance, params_.binn.E, -1.0);
   stamp_obstacles(rep, view, -params_.binn.E);
   rep.grid().integrate(params_.binn.dt, params_.binn.iterations);
   const auto here = rep.cell_at(view.self.x, view.self.y);

@@ -19,6 +19,18 @@ void stamp_robot_bodies(NeuralMap& map, const SensorView& view, double reach, do
   }
 }
 
+int stamp_close_robots(NeuralMap& map, const SensorView& view, double reach, double value, double body_reach,
+                       std::optional<Mode> only) {
+  int close = 0;
+  for (const auto& r : view.robots) {
+    const double d = std::hypot(r.x - view.self.x, r.y - view.self.y);
+    if (!(d > 0.0 && d <= reach) || (only && r.mode != *only)) continue;
+    ++close;
+    map.set_point_input(r.x, r.y, d <= body_reach ? -value : value);
+  }
+  return close;
+}
+
 void set_point_or_towards(NeuralMap& map, const Pose& self, double x, double y, double value) {
   if (map.cell_at(x, y)) {
     map.set_point_input(x, y, value);

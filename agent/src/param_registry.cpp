@@ -69,6 +69,7 @@ std::vector<ParamField> param_fields(AgentParams& p) {
       {"binn.dt", &b.dt, above_up_to(0, 10), "s", open, "neural integration step"},
       {"binn.iterations", &b.iterations, between(1, 10000), "", open, "neural integration steps per control step"},
       {"binn.local_size", &b.local_size, odd_between(3, 401), "cells", open, "side of a Follow robot's local maps"},
+      {"binn.float_local_maps", &b.float_local_maps, named(), "", open, "numerics, not a method rule: integrate maps of at most 1024 cells (the local maps) in float, about 1.5x faster; changes trajectories within rounding; the arena map stays double"},
       {"forces.C_A", &f.C_A, positive(), "", open, "attractive force gain"},
       {"forces.C_R", &f.C_R, positive(), "", open, "repulsive force gain; also sets the Escape robot's speed, eq. (16), (26)"},
       {"forces.desired_distance", &f.desired_distance, positive(), "m", paper, "R_d, the distance kept to neighbours"},

@@ -1,15 +1,20 @@
 // shoal-bench-binn: BINN neuron updates per second of the shipped kernel
 // (ShuntingGrid::step) against the plain scalar reference loop, for the
-// 70 x 70 arena map and the 17 x 17 local map, in double. Before measuring it
-// checks that both give bit-identical activity, so the ratio compares the
-// same computation. BM_Division* time the kernel's one division per neuron
+// 70 x 70 arena map and the 17 x 17 local map, in double. BM_KernelMoving
+// moves the inputs every control step, so every cell is computed: the
+// kernel's own rate. BM_Kernel holds them still on a settled map, where the
+// large map skips the cells that cannot change: updates/s there count every
+// cell of the map, computed or not. Before measuring it checks that kernel and
+// reference give bit-identical activity, both ways. BM_Division* time the kernel's one division per neuron
 // alone (vector and scalar): the ceiling it puts on both.
 //   shoal-bench-binn [--benchmark_format=json] [--benchmark_min_time=0.5]
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -47,8 +52,8 @@ void stamp_inputs(Grid& g, int size) {
 }
 
 template <class Grid>
-Grid settled(int size) {
-  Grid g(size, size, ShuntingParams{});
+Grid settled(int size, const ShuntingParams& params = ShuntingParams{}) {
+  Grid g(size, size, params);
   stamp_inputs(g, size);
   for (int i = 0; i < kSettleSteps; ++i) g.step(kDt);
   return g;
@@ -64,6 +69,39 @@ int mismatches(const ShuntingGrid& a, const ScalarShunting& b, int size) {
     }
   }
   return bad;
+}
+
+// A control step of a moving robot: its inputs move by a cell before the 10
+// steps (a robot-centred map recentres and the robots in view move), so every
+// cell is computed. The benchmark cycles through kPlaces placements.
+constexpr int kPlaces = 4;
+
+template <class Grid>
+void stamp_moved(Grid& g, int size, int place) {
+  for (int ix = 0; ix < size; ++ix)
+    for (int iy = 0; iy < size; ++iy) g.set_input(ix, iy, 0.0);
+  const auto at = [size, place](double f) { return std::min(size - 1, static_cast<int>(f * (size - 1)) + place); };
+  g.set_input(at(0.2), at(0.2), kE);
+  for (int k = 0; k < 4; ++k) g.set_input(at(0.6) + k / 2 - 1, at(0.4) + k % 2, -kE);
+  g.set_input(at(0.5), at(0.7), -kE);
+  g.set_input(at(0.8), at(0.3), -kE);
+}
+
+/// The same as same_results after 20 control steps of moving inputs.
+bool same_results_moving(int size) {
+  ShuntingGrid a = settled<ShuntingGrid>(size);
+  ScalarShunting b = settled<ScalarShunting>(size);
+  for (int k = 0; k < 20; ++k) {
+    stamp_moved(a, size, k % kPlaces);
+    stamp_moved(b, size, k % kPlaces);
+    for (int i = 0; i < kIterations; ++i) {
+      a.step(kDt);
+      b.step(kDt);
+    }
+  }
+  const int bad = mismatches(a, b, size);
+  if (bad != 0) std::fprintf(stderr, "shoal-bench-binn: %dx%d, moving inputs: %d cells differ\n", size, size, bad);
+  return bad == 0;
 }
 
 bool same_results(int size) {
@@ -91,7 +129,34 @@ void BM_Updates(benchmark::State& state) {
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+template <class Grid>
+void BM_MovingUpdates(benchmark::State& state, const ShuntingParams& params = ShuntingParams{}) {
+  const int size = static_cast<int>(state.range(0));
+  Grid g = settled<Grid>(size, params);
+  int place = 0;
+  for (auto _ : state) {
+    stamp_moved(g, size, place);
+    place = (place + 1) % kPlaces;
+    if constexpr (std::is_same_v<Grid, ShuntingGrid>) {
+      g.integrate(kDt, kIterations);  // as the controller: one control step's steps in one call
+    } else {
+      for (int i = 0; i < kIterations; ++i) g.step(kDt);
+    }
+    benchmark::DoNotOptimize(g.activity(size / 2, size / 2));
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kIterations * size * size);
+}
+
 void BM_Kernel(benchmark::State& state) { BM_Updates<ShuntingGrid>(state); }
+void BM_KernelMoving(benchmark::State& state) { BM_MovingUpdates<ShuntingGrid>(state); }
+void BM_ScalarMoving(benchmark::State& state) { BM_MovingUpdates<ScalarShunting>(state); }
+// binn.float_local_maps: the local map integrated in float (not bit-identical to double)
+void BM_KernelFloatMoving(benchmark::State& state) {
+  ShuntingParams p;
+  p.single_precision = true;
+  BM_MovingUpdates<ShuntingGrid>(state, p);
+}
 void BM_ScalarReference(benchmark::State& state) { BM_Updates<ScalarShunting>(state); }
 
 // Divisions of a 70 x 70 map's worth of (numerator, denominator) pairs with
@@ -113,6 +178,9 @@ void BM_Division(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Kernel)->Arg(70)->Arg(17);
+BENCHMARK(BM_KernelMoving)->Arg(70)->Arg(17);
+BENCHMARK(BM_ScalarMoving)->Arg(70)->Arg(17);
+BENCHMARK(BM_KernelFloatMoving)->Arg(17);
 BENCHMARK(BM_Division<shoal::bench::divide_vector>)->Name("BM_DivisionVector")->Arg(70);
 BENCHMARK(BM_Division<shoal::bench::divide_scalar>)->Name("BM_DivisionScalar")->Arg(70);
 BENCHMARK(BM_ScalarReference)->Arg(70)->Arg(17);
@@ -140,7 +208,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "Usage: shoal-bench-binn [--benchmark_<flag>=<value>]...\nRun with --help for more information.\n");
     return 2;
   }
-  if (!same_results(70) || !same_results(17)) return 1;
+  if (!same_results(70) || !same_results(17) || !same_results_moving(70) || !same_results_moving(17)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

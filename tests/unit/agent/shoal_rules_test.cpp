@@ -210,6 +210,34 @@ TEST(SafeGround, GivenACentreThreatInASmallArena_WhenTheWantedDistanceIsOutOfRea
   EXPECT_FALSE(sg.cells().empty());
 }
 
+TEST(SafeGround, GivenTheSameInputs_WhenUpdatedAgain_ThenItKeepsTheCellsAndAnyChangedInputRecomputesThem) {
+  const Arena arena{70.0, 70.0};
+  const NeuralMap map = NeuralMap::covering(arena, ShuntingParams{});
+  const auto fresh = [&](const std::vector<SensedThreat>& t, SafeGroundParams q) {
+    SafeGround sg;
+    sg.update(map, arena, t, q);
+    return sg.cells();
+  };
+  const std::vector<SensedThreat> one{{15.0, 15.0}};
+  const std::vector<SensedThreat> two{{15.0, 15.0}, {55.0, 55.0}};
+  const SafeGroundParams q{35.0, 8.0, 0.9};
+  SafeGround sg;
+  sg.update(map, arena, one, q);
+  sg.update(map, arena, one, q);
+  EXPECT_EQ(sg.cells(), fresh(one, q));
+  sg.update(map, arena, two, q);  // a new danger
+  EXPECT_EQ(sg.cells(), fresh(two, q));
+  EXPECT_NE(sg.cells(), fresh(one, q));
+  SafeGroundParams nearer = q;
+  nearer.escape_distance = 20.0;  // a grown or shrunk escape distance
+  sg.update(map, arena, two, nearer);
+  EXPECT_EQ(sg.cells(), fresh(two, nearer));
+  EXPECT_DOUBLE_EQ(sg.distance(), 20.0);
+  const std::vector<SensedThreat> moved{{15.0, 15.0}, {55.0, 54.0}};
+  sg.update(map, arena, moved, nearer);  // same count, one place moved
+  EXPECT_EQ(sg.cells(), fresh(moved, nearer));
+}
+
 /// Runs one Escape robot alone from (x, y) with a threat at (tx, ty) in a
 /// w x h arena, moving it by its own commands; @return where it ends.
 Eigen::Vector2d run_escape(bool safe_ground, double w, double h, double x, double y, double tx, double ty,

@@ -63,6 +63,8 @@ class BinnController final : public Controller {
   /// sum over Escape robots within R_d of eq. (15)'s f_R on the repulsion map
   /// (its inputs stamped here); `close` gets their number.
   Eigen::Vector2d neighbour_repulsion(const SensorView& view, int& close);
+  /// Robots nearer than this are -E bodies on a repulsion map (rules.repulsion_bodies; else -1: none).
+  double body_reach() const;
   /// Whether cell c lies within the escape course's cone (rules.escape_towards_leader).
   bool on_course(const NeuralMap& map, Cell c) const;
   /// sum [x_l]- of eq. (25) around the robot's cell (rules.inhibition_without_bodies:

@@ -26,6 +26,7 @@ struct BinnParams {
   double dt = 0.01;           ///< neural integration step [s] (open)
   int iterations = 10;        ///< integration steps per control step (open)
   int local_size = 17;        ///< side of a Follow robot's local map [cells], odd (open)
+  bool float_local_maps = false;  ///< integrate maps of <= 1024 cells in float (numerics, open)
 };
 
 /// Virtual forces, eq. (12), (15), (16).

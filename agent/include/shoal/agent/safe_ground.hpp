@@ -7,6 +7,7 @@
 // `reach_fraction` of the farthest any wall-clear cell gets. The robot knows
 // the arena (its geofence) and its own remembered threats: nothing else.
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -34,6 +35,21 @@ class SafeGround {
   bool contains(double x, double y) const;
 
  private:
+  bool same_inputs(const NeuralMap& map, const Arena& arena, std::span<const SensedThreat> threats,
+                   const SafeGroundParams& params) const;
+
+  struct Inputs {  ///< what the last update was computed from, besides threats_
+    Cell first;
+    int width, height;
+    Arena arena;
+    SafeGroundParams params;
+  };
+  struct CellDistance {
+    Cell cell;
+    double distance;
+  };
+  std::optional<Inputs> inputs_;
+  std::vector<CellDistance> nearest_;  ///< scratch of update(), kept to reuse its storage
   std::vector<Cell> cells_;
   std::vector<SensedThreat> threats_;
   Arena arena_;
