@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "shoal/agent/param_overrides.hpp"
 #include "shoal/agent/params_io.hpp"
@@ -18,6 +19,24 @@
 #include "shoal/observer/summary_text.hpp"
 #include "shoal/world/scenario_loader.hpp"
 #include "sim_runner.hpp"
+
+namespace {
+
+/// "N:" where the top-level key `key` starts in the YAML file, for a
+/// "file:line: field: reason" message about it; "" when not found.
+std::string top_level_line(const std::string& file, const std::string& key) {
+  std::ifstream in(file);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.rfind(key, 0) == 0 && line.find_first_not_of(' ', key.size()) != std::string::npos &&
+        line[line.find_first_not_of(' ', key.size())] == ':') {
+      return std::to_string(n) + ":";
+    }
+  }
+  return "";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"shoal-sim: run a scenario with world and controllers in one process (lock-step)"};
@@ -76,6 +95,12 @@ int main(int argc, char** argv) {
       !why.empty()) {
     std::fprintf(stderr, "shoal-sim: the parameters (%s) and the scenario (%s) disagree: %s; make them equal\n",
                  params_file.empty() ? "built-in defaults" : params_file.c_str(), scenario_file.c_str(), why.c_str());
+    return 2;
+  }
+  if (const std::string why = shoal::agent::arena_map_too_large(params, *method, scenario.arena.width, scenario.arena.height);
+      !why.empty()) {
+    std::fprintf(stderr, "%s:%s arena: %s\n", scenario_file.c_str(), top_level_line(scenario_file, "arena").c_str(),
+                 why.c_str());
     return 2;
   }
   try {

@@ -31,8 +31,12 @@ SimResult run_simulation(const world::Scenario& scenario, const agent::AgentPara
     if (!controllers.back()) throw std::runtime_error(fmt::format("method {} is not available", agent::to_string(opt.method)));
   }
   std::vector<std::optional<Command>> commands(w.robot_count());
+  SensorView view;  // reused for every view of the run
   while (!w.finished()) {
-    for (std::size_t i = 0; i < w.robot_count(); ++i) commands[i] = controllers[i]->step(w.sense(i));
+    for (std::size_t i = 0; i < w.robot_count(); ++i) {
+      w.sense_into(i, view);
+      commands[i] = controllers[i]->step(view);
+    }
     const WorldState state = w.advance(commands);
     if (opt.debug_every > 0 && state.step % opt.debug_every == 0) {
       for (std::size_t i = 0; i < w.robot_count(); ++i) {

@@ -113,7 +113,13 @@ struct World::Impl {
   std::vector<Body> bodies;
   std::vector<Obstacle> obstacles;
   std::vector<std::size_t> moving;  // indices of obstacles that move
-  double max_obstacle_reach = 0.0;
+  // Obstacles reaching further than kLargeReach cells of the grid from their
+  // centre are checked one by one: in the grid, one 1e11 m box made every
+  // query scan (1e11 / R_s)^2 cells (a fuzz input hung the world so).
+  static constexpr double kLargeReach = 16.0;
+  std::vector<std::uint32_t> large;
+  std::vector<bool> is_large;  // per obstacle
+  double max_obstacle_reach = 0.0;  // of the others
   std::int64_t step = 0;
   std::vector<bool> threat_announced;
   double last_threat_time = 0.0;
@@ -139,10 +145,15 @@ struct World::Impl {
     for (std::size_t k = 0; k < sc.obstacles.size(); ++k) {
       const auto& o = sc.obstacles[k];
       obstacles.push_back(make_obstacle(o));
-      max_obstacle_reach = std::max(max_obstacle_reach, obstacles.back().reach);
+      is_large.push_back(!(obstacles.back().reach <= kLargeReach * sc.sensing_range));
+      if (is_large.back()) {
+        large.push_back(static_cast<std::uint32_t>(k));
+      } else {
+        max_obstacle_reach = std::max(max_obstacle_reach, obstacles.back().reach);
+      }
       if (moves(o)) {
         moving.push_back(k);
-      } else {
+      } else if (!is_large.back()) {
         static_grid.insert(static_cast<std::uint32_t>(k), o.x, o.y);
       }
     }
@@ -248,7 +259,9 @@ struct World::Impl {
       robot_grid.insert(static_cast<std::uint32_t>(i), bodies[i].x, bodies[i].y);
     }
     moving_grid.clear();
-    for (std::size_t k : moving) moving_grid.insert(static_cast<std::uint32_t>(k), obstacles[k].x, obstacles[k].y);
+    for (std::size_t k : moving) {
+      if (!is_large[k]) moving_grid.insert(static_cast<std::uint32_t>(k), obstacles[k].x, obstacles[k].y);
+    }
   }
 
   // Robot indices within `radius` of (x, y), ascending index (= ascending id).
@@ -273,6 +286,7 @@ struct World::Impl {
     if (index == SensingIndex::Grid) {
       static_grid.for_each_candidate(x, y, range + max_obstacle_reach, keep);
       moving_grid.for_each_candidate(x, y, range + max_obstacle_reach, keep);
+      for (const std::uint32_t k : large) keep(k, obstacles[k].x, obstacles[k].y);
     } else {
       for (std::size_t k = 0; k < obstacles.size(); ++k) keep(static_cast<std::uint32_t>(k), obstacles[k].x, obstacles[k].y);
     }
@@ -455,9 +469,17 @@ RunInfo World::run_info() const {
 }
 
 SensorView World::sense(std::size_t index) const {
+  SensorView v;
+  sense_into(index, v);
+  return v;
+}
+
+void World::sense_into(std::size_t index, SensorView& v) const {
   const Impl& w = *impl_;
   const Body& me = w.bodies.at(index);
-  SensorView v;
+  v.robots.clear();
+  v.obstacles.clear();
+  v.threats.clear();
   v.robot_id = me.id;
   v.step = w.step;
   v.time_s = w.time();
@@ -483,7 +505,6 @@ SensorView World::sense(std::size_t index) const {
     const auto& t = w.sc.threats[k];
     if (w.threat_active(k) && within(t.x - me.x, t.y - me.y, R)) v.threats.push_back(SensedThreat{t.x, t.y});
   }
-  return v;
 }
 
 WorldState World::advance(std::span<const std::optional<Command>> commands) {

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -88,6 +90,49 @@ TEST_F(Placement, GivenAnImpossibleRequest_WhenPlaced_ThenItThrows) {
   req.min = {2.0, 2.0};
   req.max = {6.0, 6.0};  // 16 m^2 cannot hold 500 robots 1 m apart
   EXPECT_THROW(place_robots(req, scenario_), std::runtime_error);
+}
+
+TEST_F(Placement, GivenARegionFarTooSmall_WhenPlaced_ThenItGivesUpWithinTheWorkBudgetAndSaysHowManyFit) {
+  // 2000 robots 1.5 m apart in 68 m x 68 m: about 1431 fit. Without a budget
+  // 200 attempts took minutes; the message names the budget and the estimate.
+  Scenario big = ScenarioBuilder().arena(70.0, 70.0).build();
+  auto req = request(1, 2000);
+  req.min = {1.0, 1.0};
+  req.max = {69.0, 69.0};
+  req.min_spacing = 1.5;
+  try {
+    place_robots(req, big);
+    FAIL() << "an impossible placement succeeded";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("gave up after"), std::string::npos) << m;
+    EXPECT_NE(m.find("about 1431 robots fit"), std::string::npos) << m;
+  }
+}
+
+TEST(SensingGraph, GivenRandomPointClouds_WhenChecked_ThenTheGridAgreesWithEveryPairCompared) {
+  SplitMix64 rng(42);
+  for (int cloud = 0; cloud < 200; ++cloud) {
+    const std::size_t n = 2 + cloud % 40;
+    const double side = 5.0 + static_cast<double>(cloud % 9) * 6.0;
+    std::vector<std::array<double, 2>> pts(n);
+    for (auto& p : pts) p = {rng.uniform(-side, side), rng.uniform(-side, side)};
+    // the reference: union of every pair within range, to a fixed point
+    std::vector<int> group(n);
+    for (std::size_t i = 0; i < n; ++i) group[i] = static_cast<int>(i);
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j)
+          if (std::hypot(pts[i][0] - pts[j][0], pts[i][1] - pts[j][1]) <= 8.0 && group[j] > group[i]) {
+            group[j] = group[i];
+            changed = true;
+          }
+    }
+    bool one = true;
+    for (const int g : group) one = one && g == 0;
+    EXPECT_EQ(sensing_graph_connected(pts, 8.0), one) << "cloud " << cloud;
+  }
 }
 
 TEST(SensingGraph, GivenPointsInAChain_WhenOneLinkIsLongerThanTheRange_ThenTheGraphIsNotConnected) {

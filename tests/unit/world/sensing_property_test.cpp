@@ -93,6 +93,7 @@ TEST(SensingProperty, GivenRandomWorlds_WhenEveryRobotSenses_ThenNothingLiesBeyo
     const double tol = 1e-9 * R;  // borderline cases may go either way by an ulp
     std::mt19937_64 rng(seed * 1000);
     std::uniform_real_distribution<double> u(0.0, 1.0);
+    SensorView reused;
     for (int step = 0; step < 12; ++step) {
       std::vector<Pose> poses;
       for (std::size_t j = 0; j < grid.robot_count(); ++j) poses.push_back(grid.sense(j).self);
@@ -101,6 +102,9 @@ TEST(SensingProperty, GivenRandomWorlds_WhenEveryRobotSenses_ThenNothingLiesBeyo
         const std::string where = "seed " + std::to_string(seed) + " step " + std::to_string(step) + " robot " +
                                   std::to_string(v.robot_id);
         expect_same_view(v, brute.sense(i), where);
+        // a view reused from robot to robot (sense_into) holds this robot's lists alone
+        grid.sense_into(i, reused);
+        expect_same_view(reused, v, where + " (reused view)");
         if (testing::Test::HasFatalFailure()) return;
         const double sx = v.self.x, sy = v.self.y;
         // nothing beyond R_s, and never itself

@@ -1,6 +1,7 @@
 // Obstacles as exact rigid bodies in the world: contact measured to the true
 // surface, a bouncing box that keeps its shape, paths through waypoints, and
 // what a robot senses of a shape.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -46,6 +47,28 @@ int slide_under_box(double gap) {
   for (int k = 0; k < 90; ++k) contacts += count(drive(w, 0.0, 1.4), EventKind::ObstacleCollision);
   EXPECT_GT(w.sense(0).self.x, 17.0);
   return contacts;
+}
+
+TEST(WorldObstacles, GivenABoxReachingFarBeyondTheArena_WhenSensedAndTouched_ThenItIsFoundLikeAnyOther) {
+  // A 1e11 m box (a fuzz input): kept out of the sensing grid, whose query
+  // window would otherwise span (1e11 / R_s)^2 cells and never end.
+  World w(ScenarioBuilder()
+              .arena(30, 30)
+              .robot(1, 10.0, 10.0)
+              .obstacle(box(12.0, 8.0, 1e11, 12.0))
+              .obstacle(box(4.0, 4.0, 5.0, 5.0))
+              .build());
+  const SensorView v = w.sense(0);
+  ASSERT_FALSE(v.obstacles.empty());
+  double nearest_x = 1e300;
+  for (const auto& o : v.obstacles) nearest_x = std::min({nearest_x, o.x0, o.x1});
+  EXPECT_NEAR(nearest_x, 4.0, 1e-9);  // the small box, still found through the grid
+  bool big_face = false;
+  for (const auto& o : v.obstacles) big_face = big_face || (o.x0 == 12.0 && o.x1 == 12.0);
+  EXPECT_TRUE(big_face) << "the huge box's near face at x = 12 is not sensed";
+  int contacts = 0;
+  for (int k = 0; k < 30; ++k) contacts += count(drive(w, 0.0, 1.4), EventKind::ObstacleCollision);
+  EXPECT_EQ(contacts, 1);  // it drives into the huge box's face
 }
 
 TEST(WorldObstacles, GivenARobotSlidingAlongABoxEdgeAtPoint2Clearance_WhenDriven_ThenItTouchesNothing) {

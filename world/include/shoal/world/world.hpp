@@ -37,6 +37,9 @@ class World {
 
   /// What robot `index` senses at the current step.
   SensorView sense(std::size_t index) const;
+  /// The same into `view`, reusing its storage: a loop that senses every
+  /// robot every step allocates nothing once the lists have grown.
+  void sense_into(std::size_t index, SensorView& view) const;
 
   /// Applies one command per robot (in scenario order; nullopt: stands still),
   /// integrates one step and returns the state of the step just completed.
