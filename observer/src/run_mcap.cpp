@@ -147,6 +147,30 @@ json grid(const LandscapeFrame& f, std::uint64_t ns) {
 const char* const kSceneUpdateSchema = R"({"title":"foxglove.SceneUpdate","type":"object","properties":{"deletions":{"type":"array","items":{"type":"object","properties":{"timestamp":{"type":"object","properties":{"sec":{"type":"integer"},"nsec":{"type":"integer"}}},"type":{"type":"integer"},"id":{"type":"string"}}}},"entities":{"type":"array","items":{"type":"object","properties":{"timestamp":{"type":"object"},"frame_id":{"type":"string"},"id":{"type":"string"},"lifetime":{"type":"object"},"frame_locked":{"type":"boolean"},"metadata":{"type":"array"},"arrows":{"type":"array"},"cubes":{"type":"array"},"spheres":{"type":"array"},"cylinders":{"type":"array"},"texts":{"type":"array"}}}}}})";
 const char* const kGridSchema = R"({"title":"foxglove.Grid","type":"object","properties":{"timestamp":{"type":"object"},"frame_id":{"type":"string"},"pose":{"type":"object"},"column_count":{"type":"integer"},"cell_size":{"type":"object"},"row_stride":{"type":"integer"},"cell_stride":{"type":"integer"},"fields":{"type":"array"},"data":{"type":"string","contentEncoding":"base64"}}})";
 
+// What rosbag2 reads as a channel's offered QoS (rosbag2_storage_mcap reads the
+// channel metadata "offered_qos_profiles" with rosbag2_storage's
+// to_rclcpp_qos_vector): a YAML list of rmw QoS profiles, enums as rmw's
+// integers (the form every rosbag2 since Foxy reads, newer ones detect it).
+// The profile is shoal_record_writer of deploy/qos/shoal.xml, which every
+// CDR topic here is published with: KEEP_ALL (history 2, depth 0), RELIABLE (1),
+// TRANSIENT_LOCAL (1), liveliness AUTOMATIC (1), durations unspecified (0: rmw's default).
+const char* const kRecordWriterQos =
+    "- history: 2\n"
+    "  depth: 0\n"
+    "  reliability: 1\n"
+    "  durability: 1\n"
+    "  deadline:\n"
+    "    sec: 0\n"
+    "    nsec: 0\n"
+    "  lifespan:\n"
+    "    sec: 0\n"
+    "    nsec: 0\n"
+    "  liveliness: 1\n"
+    "  liveliness_lease_duration:\n"
+    "    sec: 0\n"
+    "    nsec: 0\n"
+    "  avoid_ros_namespace_conventions: false\n";
+
 /// alpha_A the robot reported in `state`, NaN when it is not in it.
 double alpha_in(const WorldState& state, std::uint32_t robot_id) {
   for (const auto& r : state.robots) {
@@ -162,7 +186,7 @@ McapCounts write_run_mcap(const RunRecord& run, const std::filesystem::path& pat
   auto cdr_channel = [&](const char* type, const std::string& topic) {
     const auto schema = mcap.add_schema(std::string("shoal_msgs/msg/") + type, "ros2msg",
                                         shoal_msgs::ros2msg_schema(type));
-    return mcap.add_channel(schema, topic, "cdr");
+    return mcap.add_channel(schema, topic, "cdr", {{"offered_qos_profiles", kRecordWriterQos}});
   };
   McapCounts counts;
   auto put = [&](std::uint16_t channel, std::uint64_t ns, const std::vector<std::uint8_t>& bytes) {
@@ -195,7 +219,7 @@ McapCounts write_run_mcap(const RunRecord& run, const std::filesystem::path& pat
     const auto grid_schema = mcap.add_schema("foxglove.Grid", "jsonschema", kGridSchema);
     for (const auto& [id, frames] : run.landscapes) {
       const std::string debug_topic = topics::ros_debug(id);
-      const auto debug_channel = mcap.add_channel(debug_schema, debug_topic, "cdr");
+      const auto debug_channel = mcap.add_channel(debug_schema, debug_topic, "cdr", {{"offered_qos_profiles", kRecordWriterQos}});
       const std::string grid_topic = debug_topic.substr(0, debug_topic.rfind('/')) + "/landscape";
       const auto grid_channel = mcap.add_channel(grid_schema, grid_topic, "json");
       counts.channels += 2;

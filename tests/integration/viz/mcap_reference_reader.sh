@@ -3,40 +3,22 @@
 # registry (@mcap/core), every CDR message decoded with its ros2msg schema by
 # Foxglove's ROS 2 decoder, and compared with the run directory's CSV/JSON
 # (mcap_reader/check_run_mcap.cjs). Negative controls (a flipped payload byte,
-# a truncated file, a changed trajectory value) prove the checks can fail.
+# a truncated file, a changed trajectory value, a QoS profile that is not the
+# one the channels claim) prove the checks can fail.
 #
 # The npm packages (pinned in mcap_reader/package-lock.json) are installed once
-# into the build tree. Exit 77 (CTest SKIP) only when they are not installed
-# and the npm registry cannot be reached; any other install failure FAILs.
+# into the build tree (mcap_reader/setup.sh). Exit 77 (CTest SKIP) only when
+# they are not installed and the npm registry cannot be reached; any other
+# install failure FAILs.
 set -euo pipefail
 : "${SHOAL_BIN:?SHOAL_BIN must point at the bin directory of the build}"
 : "${SHOAL_BUILD:?SHOAL_BUILD must point at the build directory}"
+: "${SHOAL_SOURCE:?SHOAL_SOURCE must point at the source tree}"
 here=$(cd "$(dirname "$0")" && pwd)
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-command -v node >/dev/null || fail "node is not installed (deploy/install-deps.sh installs nodejs npm)"
-command -v npm >/dev/null || fail "npm is not installed (deploy/install-deps.sh installs nodejs npm)"
-
-npm_dir="$SHOAL_BUILD/test-npm/mcap_reader"
-mkdir -p "$npm_dir"
-installed() {
-  cmp -s "$here/mcap_reader/package-lock.json" "$npm_dir/package-lock.json" &&
-    (cd "$npm_dir" && npm ls --omit=dev >/dev/null 2>&1)
-}
-if ! installed; then
-  cp "$here/mcap_reader/package.json" "$here/mcap_reader/package-lock.json" "$npm_dir/"
-  if ! (cd "$npm_dir" && timeout 300 npm ci --no-audit --no-fund >"$npm_dir/npm-ci.log" 2>&1); then
-    if ! timeout 30 npm ping >/dev/null 2>&1; then
-      rm -f "$npm_dir/package-lock.json"
-      echo "SKIP: the npm registry is unreachable and @mcap/core is not installed in $npm_dir"
-      exit 77
-    fi
-    cat "$npm_dir/npm-ci.log" >&2
-    fail "npm ci of the MCAP reader packages failed although the registry is reachable"
-  fi
-fi
-cp "$here/mcap_reader/check_run_mcap.cjs" "$npm_dir/"
-check() { node "$npm_dir/check_run_mcap.cjs" "$1"; }
+source "$here/mcap_reader/setup.sh"
+check() { check_run_mcap "$1"; }
 
 work=$(mktemp -d /tmp/shoal-mcap.XXXXXX)
 trap 'rm -rf "$work"' EXIT
@@ -71,5 +53,18 @@ expect_fail "a truncated file" "$work/truncated"
 cp -r "$work/run" "$work/moved"
 sed -i '5s/^\([^,]*,[^,]*,\)[^,]*/\199.25/' "$work/moved/trajectories.csv"
 expect_fail "a trajectory that differs from the recording" "$work/moved"
+
+# The channels' offered_qos_profiles must be checked against shoal.xml: a
+# source tree whose record writer is best-effort and volatile must fail.
+mkdir -p "$work/other-source/deploy/qos"
+sed -e '/profile_name="shoal_record_writer"/,/<\/data_writer>/{s/RELIABLE/BEST_EFFORT/;s/TRANSIENT_LOCAL/VOLATILE/}' \
+  "$SHOAL_SOURCE/deploy/qos/shoal.xml" >"$work/other-source/deploy/qos/shoal.xml"
+cmp -s "$SHOAL_SOURCE/deploy/qos/shoal.xml" "$work/other-source/deploy/qos/shoal.xml" && fail "the QoS control changed nothing"
+if SHOAL_SOURCE="$work/other-source" check "$work/run" >"$work/neg.log" 2>&1; then
+  cat "$work/neg.log" >&2
+  fail "the checker accepted offered_qos_profiles that are not the record writer's profile"
+fi
+grep -q "offered_qos_profiles" "$work/neg.log" || { cat "$work/neg.log" >&2; fail "the QoS mismatch was not named"; }
+echo "negative control (a QoS profile other than the channels'): rejected: $(grep -m1 FAIL "$work/neg.log" || true)"
 
 echo "PASS: run.mcap read by @mcap/core, every message decoded and equal to the run directory"

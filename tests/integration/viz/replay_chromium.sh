@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # replay.html in headless Debian Chromium: load it with #autotest (the page plays
-# itself, scrubs, toggles its controls and writes a self-check into the DOM, the
-# timeline of modes and alpha_A included),
+# itself, scrubs, toggles its controls and writes a self-check into the DOM),
 # take a screenshot, and FAIL on any JavaScript error, a blank canvas or a blank
-# screenshot. Negative controls (an injected error, a canvas that draws nothing,
-# a uniform PNG) prove that each check can fail.
+# screenshot. The charts under the arena (robots per mode, alpha_A, distance to
+# the nearest threat with the danger radius, hierarchy index) must exist, their
+# cursors must follow the slider, and what they plot at sampled times, with the
+# hierarchy edges drawn on the arena, must equal what check_replay_charts.py
+# computes from the run's CSV files. Negative controls (an injected error, a
+# canvas that draws nothing, a uniform PNG, changed chart data, a slider whose
+# input never reaches the page) prove that each check can fail.
 #
 # Run source: $SHOAL_VIZ_RUN_DIR if set (e.g. a shoal-sim run directory), else a
 # scripted fixture run written by shoal-plot-fixture.
@@ -43,6 +47,7 @@ cleanup() {
 trap cleanup EXIT
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
+here=$(cd "$(dirname "$0")" && pwd)
 
 # One headless Chromium run; "$1" = output mode (--dump-dom or --screenshot=FILE), "$2" = URL.
 # Writes stdout to $work/out.txt and stderr to $work/err.txt.
@@ -174,7 +179,12 @@ echo "autotest: $result"
 [[ $(json_field "$result" 'd["ok"]') == True ]] || fail "autotest problems: $(json_field "$result" 'd.get("problems")') errors: $(json_field "$result" 'd.get("errors")')"
 [[ $(json_field "$result" 'len(d["errors"])') == 0 ]] || fail "JavaScript errors: $(json_field "$result" 'd["errors"]')"
 [[ $(json_field "$result" 'd["play_advanced"]') == True ]] || fail "playing did not advance the time"
-[[ $(json_field "$result" 'sum(d["timeline"]["mode_pixels"]) > 0') == True ]] || fail "the timeline shows no robots per mode"
+[[ $(json_field "$result" '[c["name"] for c in d["charts"]]') == "['modes', 'alpha', 'distance', 'hierarchy']" ]] ||
+  fail "the charts under the arena are not all there: $(json_field "$result" '[c["name"] for c in d["charts"]]')"
+[[ $(json_field "$result" 'sum(d["charts"][0]["mode_pixels"]) > 0') == True ]] || fail "the chart of robots per mode shows no mode colour"
+printf '%s' "$result" >"$work/autotest.json"
+python3 "$here/check_replay_charts.py" "$work/autotest.json" "$run_dir" ||
+  fail "the charts do not match the run directory (or do not follow the slider)"
 if grep -q 'CONSOLE.*Uncaught' "$work/err.txt"; then
   grep 'CONSOLE.*Uncaught' "$work/err.txt" >&2
   fail "uncaught JavaScript error in the console"
@@ -218,9 +228,47 @@ run_chromium --dump-dom "file://$work/blank.html#autotest" || true
 blank=$(autotest_result)
 [[ -n "$blank" && $(json_field "$blank" 'd["ok"]') == False ]] || fail "negative control: a blank canvas passed ($blank)"
 grep -q 'canvas is blank' <<<"$blank" || fail "negative control: blank canvas not named as such ($blank)"
-grep -q 'timeline not drawn' <<<"$blank" || fail "negative control: a timeline that draws nothing passed ($blank)"
+grep -q 'chart not drawn: alpha' <<<"$blank" || fail "negative control: a chart that draws nothing passed ($blank)"
 
-# (c) the PNG check must reject a uniform image.
+# (c) charts that plot other values than the run's must fail the comparison with the CSV:
+# robot 1's alpha_A +0.01, robot 2's hierarchy index +1, robot 3 moved 3 m in x, in the page's data only.
+python3 - "$page" "$work/changed.html" <<'PY'
+import json, re, sys
+page = open(sys.argv[1], encoding="utf-8").read()
+m = re.search(r'(<script id="shoal-run-data" type="application/json">)(.*?)(</script>)', page, re.S)
+data = json.loads(m.group(2))
+shift = lambda values, by: [None if v is None else v + by for v in values]
+data["robots"][0]["a"] = shift(data["robots"][0]["a"], 10)
+data["robots"][1]["k"] = shift(data["robots"][1]["k"], 1)
+data["robots"][2]["x"] = shift(data["robots"][2]["x"], 3000)
+text = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
+open(sys.argv[2], "w", encoding="utf-8").write(page[:m.start(2)] + text + page[m.end(2):])
+PY
+run_chromium --dump-dom "file://$work/changed.html#autotest" || true
+autotest_result >"$work/changed.json"
+if python3 "$here/check_replay_charts.py" "$work/changed.json" "$run_dir" >"$work/changed.log" 2>&1; then
+  fail "negative control: charts of changed data matched the CSV"
+fi
+for what in 'alpha_A plotted' 'hierarchy index plotted' 'distance to the nearest threat plotted'; do
+  grep -q "$what" "$work/changed.log" || { cat "$work/changed.log" >&2; fail "negative control: a changed value was not caught ($what)"; }
+done
+
+# (d) a slider whose input events never reach the page: the cursors stay put and must fail.
+python3 - "$page" "$work/stuck.html" <<'PY'
+import sys
+page = open(sys.argv[1], encoding="utf-8").read()
+inject = ("<script>window.addEventListener('input', function (e) {"
+          " if (e.target && e.target.id === 'scrub') e.stopImmediatePropagation(); }, true);</script>")
+open(sys.argv[2], "w", encoding="utf-8").write(page.replace("<head>", "<head>" + inject, 1))
+PY
+run_chromium --dump-dom "file://$work/stuck.html#autotest" || true
+autotest_result >"$work/stuck.json"
+if python3 "$here/check_replay_charts.py" "$work/stuck.json" "$run_dir" >"$work/stuck.log" 2>&1; then
+  fail "negative control: cursors that do not follow the slider passed"
+fi
+grep -q 'cursor of chart' "$work/stuck.log" || { cat "$work/stuck.log" >&2; fail "negative control: the stuck cursor was not named"; }
+
+# (e) the PNG check must reject a uniform image.
 python3 - "$work/uniform.png" <<'PY'
 import struct, sys, zlib
 w, h = 320, 200
@@ -231,4 +279,4 @@ open(sys.argv[1], "wb").write(png)
 PY
 [[ $(png_is_drawn "$(png_check "$work/uniform.png" 0 0 320 200)") == False ]] || fail "negative control: a uniform PNG passed"
 
-echo "PASS: replay played in $("$chromium_bin" --version 2>/dev/null | head -1), no JS errors, canvas and screenshot drawn; negative controls failed as they must"
+echo "PASS: replay played in $("$chromium_bin" --version 2>/dev/null | head -1), no JS errors, canvas and screenshot drawn, charts follow the slider and equal the CSV; negative controls failed as they must"

@@ -3,7 +3,11 @@
 // section CRC, summary CRC and offsets, statistics), decodes every CDR message
 // with its own ros2msg schema (@foxglove/rosmsg, @foxglove/rosmsg2-serialization)
 // and every JSON message, and compares them with the run directory's
-// trajectories.csv, run_info.json and landscapes.jsonl. Exit 0 when all hold.
+// trajectories.csv, run_info.json and landscapes.jsonl. Every CDR channel must
+// carry rosbag2's "offered_qos_profiles" metadata (the YAML rosbag2_storage
+// reads, enums as rmw integers) equal to the shoal_record_writer profile of
+// $SHOAL_SOURCE/deploy/qos/shoal.xml, which those topics are published with.
+// Exit 0 when all hold.
 "use strict";
 const fs = require("fs");
 const path = require("path");
@@ -48,6 +52,54 @@ for (const r of dataRecords) {
     check(channels.has(r.channelId), `message on channel ${r.channelId} before its Channel record`);
     messages.push(r);
   }
+}
+
+// 1b. rosbag2's offered QoS on every CDR channel, against the profile in shoal.xml.
+// The YAML is a list of maps with one level of nested maps (rosbag2_storage qos.cpp).
+function parseQosYaml(text) {
+  const list = [];
+  let item = null, nested = null;
+  for (const line of text.split("\n")) {
+    if (line.trim() === "") continue;
+    const m = /^(- |  )?( *)([a-z_]+):(?: (.*))?$/.exec(line);
+    if (!m) throw new Error("unexpected QoS YAML line: " + JSON.stringify(line));
+    if (m[1] === "- ") { item = {}; list.push(item); nested = null; }
+    if (!item) throw new Error("QoS YAML does not start with a list item");
+    const value = m[4] === undefined ? undefined : m[4] === "true" ? true : m[4] === "false" ? false : Number(m[4]);
+    if (m[2].length === 2 && nested) nested[m[3]] = value;
+    else if (value === undefined) { nested = {}; item[m[3]] = nested; }
+    else { item[m[3]] = value; nested = null; }
+  }
+  return list;
+}
+function recordWriterQos() {
+  const source = process.env.SHOAL_SOURCE;
+  check(Boolean(source), "SHOAL_SOURCE is not set: cannot read deploy/qos/shoal.xml");
+  if (!source) return null;
+  const xml = fs.readFileSync(path.join(source, "deploy/qos/shoal.xml"), "utf8");
+  const profile = /<data_writer profile_name="shoal_record_writer">([\s\S]*?)<\/data_writer>/.exec(xml)?.[1] ?? "";
+  const kind = (tag) => new RegExp(`<${tag}>\\s*<kind>(\\w+)</kind>`).exec(profile)?.[1];
+  const history = kind("historyQos");
+  const depth = Number(/<depth>(\d+)<\/depth>/.exec(profile)?.[1] ?? 0);
+  const zero = { sec: 0, nsec: 0 };
+  return {
+    history: { KEEP_LAST: 1, KEEP_ALL: 2 }[history], depth: history === "KEEP_ALL" ? 0 : depth,
+    reliability: { RELIABLE: 1, BEST_EFFORT: 2 }[kind("reliability")],
+    durability: { TRANSIENT_LOCAL: 1, VOLATILE: 2 }[kind("durability")],
+    deadline: zero, lifespan: zero, liveliness: 1, liveliness_lease_duration: zero,
+    avoid_ros_namespace_conventions: false,
+  };
+}
+const wantQos = recordWriterQos();
+for (const c of channels.values()) {
+  if (c.messageEncoding !== "cdr") continue;
+  const text = c.metadata.get("offered_qos_profiles");
+  check(text !== undefined, `${c.topic}: no offered_qos_profiles metadata`);
+  if (text === undefined || !wantQos) continue;
+  let got = null;
+  try { got = parseQosYaml(text); } catch (e) { check(false, `${c.topic}: offered_qos_profiles: ${e.message}`); }
+  check(got && got.length === 1 && JSON.stringify(got[0]) === JSON.stringify(wantQos),
+        `${c.topic}: offered_qos_profiles ${JSON.stringify(got)} is not shoal_record_writer ${JSON.stringify(wantQos)}`);
 }
 
 // 2. Footer, DataEnd CRC, and the summary through the indexed reader (which checks the summary CRC).
@@ -148,7 +200,10 @@ async function main() {
 
   // 5. WorldState and the scene against trajectories.csv, row by row.
   const states = decoded.get("/shoal/world/state") ?? [];
-  const byTime = new Map(states.map((s) => [s.value.time_s, s]));
+  // the observer's trajectories.csv prints t with 10 significant digits (0.30000000000000004 as 0.3);
+  // both sides are compared at that precision
+  const csvTime = (t) => Number(t.toPrecision(10));
+  const byTime = new Map(states.map((s) => [csvTime(s.value.time_s), s]));
   const scenes = new Map((decoded.get("/shoal/scene") ?? []).map((s) => [s.logTime, s.value]));
   const rc = constants("RobotState", "RobotState");
   const modeValue = { align: rc.MODE_ALIGN, escape: rc.MODE_ESCAPE, follow: rc.MODE_FOLLOW };
@@ -163,7 +218,7 @@ async function main() {
     const t = Number(f[col.t]);
     csvTimes.add(t);
     const id = Number(f[col.id]);
-    const s = byTime.get(t);
+    const s = byTime.get(csvTime(t));
     check(s !== undefined, `no WorldState at t=${t}`);
     if (!s) continue;
     check(s.logTime === BigInt(Math.round(t * 1e9)), `WorldState at t=${t} logged at ${s.logTime}`);
