@@ -1,5 +1,6 @@
 #include "agent_node.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -18,6 +19,8 @@
 #include "shoal/contract/wire_limits.hpp"
 #include "shoal/dds/exit_codes.hpp"
 #include "shoal/dds/qos_profiles.hpp"
+#include "shoal/dds/stall_backoff.hpp"
+#include "shoal/dds/writer_match.hpp"
 
 namespace shoal::agent_app {
 namespace {
@@ -32,7 +35,11 @@ constexpr auto kWorldMissingRejoinAfter = std::chrono::seconds(15);
 constexpr int kMaxWorldMissingRejoins = 3;
 constexpr auto kAckWait = std::chrono::seconds(5);
 
+std::atomic<bool> left_behind{false};
+
 }  // namespace
+
+bool AgentNode::participants_left_behind() { return left_behind; }
 
 AgentNode::AgentNode(AgentConfig config, const dds::ParticipantOptions& participant)
     : config_(std::move(config)),
@@ -41,6 +48,7 @@ AgentNode::AgentNode(AgentConfig config, const dds::ParticipantOptions& particip
       params_digest_(agent::params_sha256(config_.params)),
       controller_(agent::make_controller(config_.method, config_.params)) {
   if (config_.record_views) recorder_.emplace(*config_.record_views);
+  session_.set_world_grace(std::chrono::duration<double>(config_.world_grace_s));
   join();
 }
 
@@ -57,7 +65,26 @@ void AgentNode::join() {
   sensor_reader_ = participant_->create_reader(sensor, dds::profiles::kControlReader, this);
 }
 
-AgentNode::~AgentNode() { leave(); }
+AgentNode::~AgentNode() {
+  leave();
+  for (auto& p : retired_) static_cast<void>(p.release());  // see retire()
+}
+
+void AgentNode::retire() {
+  // Deleting a secure participant while its peers are mid-handshake can
+  // deadlock inside Fast DDS 2.9.1: seen under load (gdb), the event thread in
+  // SecurityManager::remove_participant (a lease ran out) against the deleting
+  // thread in ~TimedEvent, each waiting for the other; the agent then hung and
+  // never started. The old participant stays, its listener detached: it sends
+  // nothing more and its views are ignored.
+  if (!participant_) return;
+  sensor_reader_->set_listener(nullptr);
+  retired_.push_back(std::move(participant_));
+  sensor_reader_ = nullptr;
+  cmd_writer_ = nullptr;
+  debug_writer_ = nullptr;
+  left_behind = true;
+}
 
 void AgentNode::leave() {
   if (participant_) sensor_reader_->set_listener(nullptr);
@@ -72,14 +99,16 @@ void AgentNode::rejoin_if_handshake_stalled() {
   // without the world for good; a new participant (new GUID) starts afresh.
   // The second case is retried a few times only: a slow start on a loaded
   // machine looks the same, and every new participant adds handshakes.
-  const bool stalled = participant_->handshake_stalled_with(topics::kWorldParticipant);
+  const bool stalled =
+      participant_->handshake_stalled_with(topics::kWorldParticipant, dds::stall_wait_after(stall_rejoins_));
   const bool missing =
       !stalled && rejoins_ < kMaxWorldMissingRejoins &&
       participant_->secure_peer_missing_after(topics::kWorldParticipant, kWorldMissingRejoinAfter);
   if (!stalled && !missing) return;
   if (missing) ++rejoins_;
+  if (stalled) ++stall_rejoins_;
   spdlog::warn("joining again as a new participant");
-  leave();
+  retire();
   join();
 }
 
@@ -97,6 +126,9 @@ int AgentNode::run() {
                   session_.world_seen() ? "; the world is there but sends nothing to this id" : "; no world found");
   }
   const int code = session_.wait_until_over();
+  if (session_.state() == dds::AgentSession::State::WorldLost && config_.world_grace_s > 0.0) {
+    spdlog::error("the world did not come back within {:.1f} s", config_.world_grace_s);
+  }
 
   std::int64_t frames_written = 0;
   {
@@ -111,13 +143,7 @@ int AgentNode::run() {
     // the robots, and in a secure run matching them can take seconds: a short
     // run's agents could leave before, taking their frames with them. So wait
     // (bounded) for a reader first, and say so when none came.
-    fdds::PublicationMatchedStatus matched;
-    const auto give_up = std::chrono::steady_clock::now() + kAckWait;
-    while (debug_writer_->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK &&
-           matched.total_count == 0 && std::chrono::steady_clock::now() < give_up) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    if (matched.total_count == 0) {
+    if (!dds::wait_for_reader(*debug_writer_, kAckWait)) {
       spdlog::warn("no observer ever matched this robot's debug topic: its {} debug frame(s) were not recorded",
                    frames_written);
     }
@@ -128,6 +154,12 @@ int AgentNode::run() {
     spdlog::warn("not every debug frame was acknowledged by the observer");
   }
   spdlog::info("agent {} done after {} views (exit {})", config_.id, views_, code);
+  // A secure agent that never got a view is, as a rule, still being refused
+  // or mid-handshake: deleting its participant then deadlocked (gdb, after
+  // 90 s of refusals: the deleting thread in MessageReceiver::removeEndpoint,
+  // receive threads in SecurityManager::process_participant_volatile_message_secure).
+  // It has nothing to flush, so it leaves the participant as a rejoin does.
+  if (participant_options_.security.enabled() && views_ == 0) retire();
   return code;
 }
 
@@ -161,7 +193,8 @@ void AgentNode::answer_views(fdds::DataReader* reader) {
       continue;
     }
     if (session_.state() == dds::AgentSession::State::Refused) return;
-    const SensorView view = from_wire(sample);
+    from_wire_into(sample, view_);
+    const SensorView& view = view_;
     ++views_;
     if (session_.view_arrived()) {
       spdlog::info("first view: step {}, at ({:.3f}, {:.3f})", view.step, view.self.x, view.self.y);
@@ -170,6 +203,12 @@ void AgentNode::answer_views(fdds::DataReader* reader) {
       const std::string why = agent::disagreement_with_world(config_.params, sample.sensing_range(), sample.max_speed());
       if (!why.empty()) {
         spdlog::error("refusing to run: the parameters and the world disagree: {}; make them equal", why);
+        session_.refuse();
+        return;
+      }
+      if (const std::string big = agent::arena_map_too_large(config_.params, config_.method, view.arena.width, view.arena.height);
+          !big.empty()) {
+        spdlog::error("refusing to run: {}", big);
         session_.refuse();
         return;
       }
@@ -197,7 +236,9 @@ void AgentNode::answer_views(fdds::DataReader* reader) {
 
 void AgentNode::on_subscription_matched(fdds::DataReader* reader, const fdds::SubscriptionMatchedStatus& status) {
   if (status.current_count > 0) {
-    session_.world_matched();
+    if (const auto away = session_.world_matched()) {
+      spdlog::warn("the world is back after {:.1f} s away", away->count());
+    }
     spdlog::debug("sensor topic matched the world");
     return;
   }
@@ -207,6 +248,12 @@ void AgentNode::on_subscription_matched(fdds::DataReader* reader, const fdds::Su
   {
     std::lock_guard step_lock(step_mutex_);
     answer_views(reader);
+  }
+  if (config_.world_grace_s > 0.0 && session_.world_left()) {
+    // A cut link looks like a dead world once the lease runs out: wait for it.
+    spdlog::warn("the world is unheard: waiting up to {:.1f} s for it to come back", config_.world_grace_s);
+    session_.world_absent();
+    return;
   }
   if (session_.world_lost()) spdlog::error("the world vanished before the end of the run");
 }

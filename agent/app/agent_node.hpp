@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <shoal/wire/command.h>
@@ -29,6 +30,9 @@ struct AgentConfig {
   int debug_every = 10;  ///< publish the landscape every this many steps
   std::optional<std::filesystem::path> record_views;
   double start_timeout_s = 120.0;  ///< give up (exit 1) when no view came within this; 0: wait forever
+  /// How long the world may stay unheard (its writer gone, e.g. a cut link
+  /// past the lease) before the agent gives up (exit 1); 0: at once.
+  double world_grace_s = 0.0;
 };
 
 class AgentNode : public eprosima::fastdds::dds::DataReaderListener {
@@ -43,6 +47,10 @@ class AgentNode : public eprosima::fastdds::dds::DataReaderListener {
   int run();
   /// Safe from any thread.
   void stop();
+  /// Whether some agent of this process replaced a participant and left the
+  /// old one undeleted (see retire()): then the process must end with
+  /// std::_Exit, since destroying Fast DDS's factory would delete them.
+  static bool participants_left_behind();
 
  private:
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
@@ -53,6 +61,9 @@ class AgentNode : public eprosima::fastdds::dds::DataReaderListener {
   /// Creates the participant and the agent's endpoints.
   void join();
   void leave();
+  /// Replaces nothing itself: detaches the current participant and keeps it,
+  /// silent and undeleted, until the process ends (a rejoin).
+  void retire();
   void rejoin_if_handshake_stalled();
 
   AgentConfig config_;
@@ -60,6 +71,7 @@ class AgentNode : public eprosima::fastdds::dds::DataReaderListener {
   std::string method_name_;
   std::string params_digest_;
   std::unique_ptr<agent::Controller> controller_;
+  SensorView view_;  ///< the current view, its storage reused from step to step
   std::optional<ViewRecorder> recorder_;
 
   std::mutex step_mutex_;  ///< serialises views (receive threads may differ per transport)
@@ -68,12 +80,16 @@ class AgentNode : public eprosima::fastdds::dds::DataReaderListener {
   std::int64_t refused_views_ = 0;
   std::int64_t frames_written_ = 0;  ///< not for this robot or beyond the limits
   bool frame_too_large_logged_ = false;
-  int rejoins_ = 0;  ///< rejoins because no authenticated world appeared (not stalls)
+  int rejoins_ = 0;        ///< rejoins because no authenticated world appeared (not stalls)
+  int stall_rejoins_ = 0;  ///< rejoins because the handshake with the world stalled
   /// The answer to the latest view. The world sends a view again when its
   /// answer is late (best-effort samples); the repeat gets this answer, so the
   /// controller steps exactly once per world step.
   std::optional<wire::Command> last_answer_;
 
+  /// Replaced participants: never deleted (deleting one mid-handshake can
+  /// deadlock inside Fast DDS 2.9.1); released, not destroyed, with the node.
+  std::vector<std::unique_ptr<dds::Participant>> retired_;
   // Declared last: destroyed first, so no callback outlives the members above.
   std::unique_ptr<dds::Participant> participant_;
   eprosima::fastdds::dds::DataReader* sensor_reader_ = nullptr;

@@ -6,6 +6,14 @@ namespace shoal::agent_app {
 
 SensorView from_wire(const wire::SensorView& w) {
   SensorView v;
+  from_wire_into(w, v);
+  return v;
+}
+
+void from_wire_into(const wire::SensorView& w, SensorView& v) {
+  v.robots.clear();
+  v.obstacles.clear();
+  v.threats.clear();
   v.robot_id = w.robot_id();
   v.step = w.step();
   v.time_s = w.time_s();
@@ -20,7 +28,6 @@ SensorView from_wire(const wire::SensorView& w) {
   for (const auto& o : w.obstacles()) v.obstacles.push_back(SensedObstacle{o.x0(), o.y0(), o.x1(), o.y1(), o.piece()});
   v.threats.reserve(w.threats().size());
   for (const auto& t : w.threats()) v.threats.push_back(SensedThreat{t.x(), t.y()});
-  return v;
 }
 
 wire::Command to_wire(const Command& c) {

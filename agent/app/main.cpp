@@ -13,6 +13,7 @@
 #include "shoal/contract/topics.hpp"
 #include "shoal/dds/common_options.hpp"
 #include "shoal/dds/exit_codes.hpp"
+#include "shoal/dds/exit_without_teardown.hpp"
 #include "shoal/dds/process_main.hpp"
 #include "shoal/dds/stop_signal.hpp"
 
@@ -52,6 +53,12 @@ int run(int argc, char** argv) {
   double start_timeout_s = agent_app::AgentConfig{}.start_timeout_s;
   app.add_option("--start-timeout", start_timeout_s,
                  "seconds to wait for the first view before giving up (exit 1); 0: wait forever")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  double world_grace_s = agent_app::AgentConfig{}.world_grace_s;
+  app.add_option("--world-grace", world_grace_s,
+                 "seconds to wait for a world that went unheard (a cut link past the DDS lease) before giving "
+                 "up (exit 1); 0: give up at once")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   dds::add_common_options(app, common);
@@ -94,15 +101,24 @@ int run(int argc, char** argv) {
   config.debug = debug;
   config.debug_every = debug_every;
   config.start_timeout_s = start_timeout_s;
+  config.world_grace_s = world_grace_s;
   if (!record_views.empty()) config.record_views = record_views;
 
-  return dds::run_agent_node(
+  const int code = dds::run_agent_node(
       stop_signal,
       [&] {
         return agent_app::AgentNode(std::move(config),
                                     dds::participant_options(common, topics::agent_participant(id)));
       },
       fmt::format("agent {} ({}) on domain {}", id, method_name, common.domain_id));
+  if (agent_app::AgentNode::participants_left_behind()) {
+    // Fast DDS's factory would delete the participants left behind (replaced
+    // by a rejoin, or a secure one that never got a view) at exit, which can
+    // deadlock (AgentNode::retire): end without static destructors.
+    spdlog::info("exit {} without deleting the participant(s) left behind (a rejoin, or no view in a secure run)", code);
+    dds::exit_without_teardown(code);
+  }
+  return code;
 }
 
 }  // namespace

@@ -5,15 +5,18 @@
 find_package(tinyxml2 REQUIRED)
 add_library(shoal_dds_runtime STATIC
   src/agent_session.cpp
+  src/announced_name.cpp
   src/common_options.cpp
   src/discovery_log.cpp
+  src/exit_without_teardown.cpp
   src/participant.cpp
   src/qos_profiles.cpp
   src/security.cpp
   src/security_diagnosis.cpp
   src/security_files.cpp
   src/stop_signal.cpp
-  src/transport.cpp)
+  src/transport.cpp
+  src/writer_match.cpp)
 add_library(shoal::dds_runtime ALIAS shoal_dds_runtime)
 target_include_directories(shoal_dds_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(shoal_dds_runtime

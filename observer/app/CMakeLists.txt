@@ -11,7 +11,8 @@ shoal_warnings(shoal_observer_wire_convert)
 add_executable(shoal-observer
   main.cpp
   debug_frame_tally.cpp
-  observer_node.cpp)
+  observer_node.cpp
+  record_continuity.cpp)
 target_link_libraries(shoal-observer PRIVATE shoal::observer_wire_convert shoal::observer shoal::contract
                       shoal::contract_wire shoal::dds_runtime nlohmann_json::nlohmann_json)
 shoal_warnings(shoal-observer)

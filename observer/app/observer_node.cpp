@@ -1,6 +1,7 @@
 #include "observer_node.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <fstream>
 #include <functional>
 
@@ -10,12 +11,15 @@
 #include <shoal/wire/debug_framePubSubTypes.h>
 #include <shoal/wire/runPubSubTypes.h>
 #include <shoal/wire/world_statePubSubTypes.h>
+#include <fmt/chrono.h>
 #include <spdlog/spdlog.h>
 
 #include "debug_frame_check.hpp"
 #include "shoal/contract/topics.hpp"
 #include "shoal/dds/exit_codes.hpp"
 #include "shoal/dds/qos_profiles.hpp"
+#include "shoal/dds/stall_backoff.hpp"
+#include "shoal/observer/run_mcap.hpp"
 
 namespace shoal::observer_app {
 namespace {
@@ -62,8 +66,12 @@ std::function<void(fdds::DataReader*)> take_all(Post post) {
 
 }  // namespace
 
-ObserverNode::ObserverNode(std::filesystem::path out_dir, const dds::ParticipantOptions& participant)
-    : out_dir_(std::move(out_dir)), participant_options_(participant) {
+ObserverNode::ObserverNode(std::filesystem::path out_dir, const dds::ParticipantOptions& participant, bool write_mcap,
+                           double world_grace_s)
+    : out_dir_(std::move(out_dir)),
+      participant_options_(participant),
+      write_mcap_(write_mcap),
+      world_grace_s_(world_grace_s) {
   feeds_.push_back(std::make_unique<Feed>(
       take_all<wire::RunInfo>([this](const wire::RunInfo& w) { post(from_wire(w)); }), nullptr));
   feeds_.push_back(std::make_unique<Feed>(
@@ -88,7 +96,10 @@ void ObserverNode::join() {
 
 void ObserverNode::rejoin_if_handshake_stalled() {
   // Only before anything was recorded.
-  if (writer_ || !participant_->handshake_stalled_with(topics::kWorldParticipant)) return;
+  if (writer_ || !participant_->handshake_stalled_with(topics::kWorldParticipant, dds::stall_wait_after(rejoins_))) {
+    return;
+  }
+  ++rejoins_;
   spdlog::warn("joining again as a new participant");
   participant_.reset();
   join();
@@ -109,7 +120,17 @@ void ObserverNode::stop() {
 void ObserverNode::on_state_matched(int current_count) {
   std::lock_guard lock(mutex_);
   if (current_count > 0) {
+    if (world_absent_since_) {
+      world_absent_since_.reset();
+      queue_.push_back(LinkChange{true});
+    }
     world_seen_ = true;
+  } else if (world_seen_ && world_grace_s_ > 0.0) {
+    // A partition looks like a dead world once the lease runs out: wait for it.
+    if (!world_absent_since_) {
+      world_absent_since_ = std::chrono::steady_clock::now();
+      queue_.push_back(LinkChange{false});
+    }
   } else if (world_seen_) {
     world_gone_ = true;
   }
@@ -153,12 +174,17 @@ void ObserverNode::start_recording(const RunInfo& info) {
 
 void ObserverNode::handle(Item& item) {
   if (auto* info = std::get_if<RunInfo>(&item)) {
-    if (writer_) {
+    if (writer_ && info->scenario_name == writer_->record().info.scenario_name &&
+        info->robot_ids == writer_->record().info.robot_ids) {
+      spdlog::info("RunInfo sent again (the world's history after a link came back): ignored");
+    } else if (writer_) {
       spdlog::warn("a second RunInfo ({}) arrived: ignored", info->scenario_name);
     } else {
       start_recording(*info);
     }
   } else if (auto* state = std::get_if<WorldState>(&item)) {
+    // After a partition the world's writer may send its whole history again.
+    if (!continuity_.accept(state->step)) return;
     if (!writer_) {
       early_states_.push_back(std::move(*state));
     } else {
@@ -170,12 +196,17 @@ void ObserverNode::handle(Item& item) {
     spdlog::info("end marker: {} after {} steps ({} stale commands, {} robots lost)", end_->end.reason,
                  end_->end.steps, end_->stale_commands, end_->lost_robots.size());
   } else if (auto* landscape = std::get_if<Landscape>(&item)) {
+    auto [last, first] = last_frame_step_.try_emplace(landscape->first, -1);
+    if (landscape->second.step <= last->second) return;  // sent again after a partition
+    last->second = landscape->second.step;
     if (debug_tally_) debug_tally_->recorded(landscape->first, landscape->second.step);
     if (!writer_) {
       early_landscapes_.push_back(std::move(*landscape));
     } else {
       writer_->add_landscape(landscape->first, std::move(landscape->second));
     }
+  } else if (auto* link = std::get_if<LinkChange>(&item)) {
+    handle_link(*link);
   } else if (auto* refused = std::get_if<RefusedFrame>(&item)) {
     ++refused_frames_;
     if (debug_tally_) debug_tally_->refused(refused->topic_robot);
@@ -195,14 +226,18 @@ int ObserverNode::run() {
     {
       std::unique_lock lock(mutex_);
       const auto ready = [&] { return !queue_.empty() || stop_requested_ || world_gone_; };
-      if (writer_ || !participant_options_.security.enabled()) {
+      const auto grace = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(world_grace_s_));
+      if (world_absent_since_) {
+        changed_.wait_until(lock, *world_absent_since_ + grace, ready);
+      } else if (writer_ || !participant_options_.security.enabled()) {
         changed_.wait(lock, ready);
       } else {
         changed_.wait_for(lock, kStallCheck, ready);
       }
       batch.swap(queue_);
       stop = stop_requested_;
-      gone = world_gone_;
+      gone = world_gone_ || (world_absent_since_ && std::chrono::steady_clock::now() >= *world_absent_since_ + grace);
     }
     for (Item& item : batch) handle(item);
     batch.clear();
@@ -212,15 +247,18 @@ int ObserverNode::run() {
       spdlog::error("the world ended the run before it started: {}", end_->end.reason);
       return dds::kExitFailure;
     }
-    if (end_ && writer_ && states_written_ >= end_->end.steps) {
+    if (end_ && writer_ && continuity_.last_step() + 1 >= end_->end.steps) {
       drain_debug_frames();
+      continuity_.run_ended_at(end_->end.steps);
       const std::string& reason = end_->end.reason;
-      const bool complete = reason != "interrupted";
+      const bool complete = reason != "interrupted" && continuity_.complete();
       return finish(reason, complete, dds::kExitOk);
     }
     if (stop) return finish("interrupted", false, dds::kExitInterrupted);
     if (gone) {
-      spdlog::error("the world vanished after {} steps without an end marker", states_written_);
+      spdlog::error("the world vanished after {} steps without an end marker{}", states_written_,
+                    world_grace_s_ > 0.0 ? fmt::format(" (unheard for the whole grace of {:.1f} s)", world_grace_s_) : "");
+      continuity_.world_not_heard_again();
       return finish("world_lost", false, dds::kExitFailure);
     }
   }
@@ -249,9 +287,21 @@ int ObserverNode::finish(const std::string& reason, bool complete, int exit_code
     return exit_code == dds::kExitOk ? dds::kExitFailure : exit_code;
   }
   report_debug_frames();
+  report_world_link();
   const observer::Summary summary = writer_->finish(reason, complete);
   spdlog::info("run recorded: {} steps, {} ({}), success {}", states_written_, reason,
                complete ? "complete" : "cut short", summary.success);
+  if (write_mcap_) {
+    const auto path = out_dir_ / "run.mcap";
+    try {
+      const auto counts = observer::write_run_mcap(writer_->record(), path);
+      spdlog::info("wrote {} ({} messages on {} channels)", path.string(), counts.messages, counts.channels);
+    } catch (const std::exception& e) {
+      // asked for and not written: the run is not fully kept
+      spdlog::error("cannot write {}: {}", path.string(), e.what());
+      return exit_code == dds::kExitOk ? dds::kExitFailure : exit_code;
+    }
+  }
   return exit_code;
 }
 
@@ -279,6 +329,38 @@ void ObserverNode::report_debug_frames() {
   const auto file = out_dir_ / "debug_frames.json";
   std::ofstream out(file);
   out << to_json(r);
+  if (!out) spdlog::error("cannot write {}", file.string());
+}
+
+}  // namespace shoal::observer_app
+
+namespace shoal::observer_app {
+
+void ObserverNode::handle_link(const LinkChange& change) {
+  const double since_start = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  if (change.up) {
+    continuity_.link_up(since_start);
+    const auto& o = continuity_.outages();
+    if (!o.empty() && o.back().away_s) {
+      spdlog::warn("the world is back after {:.1f} s unheard (last step recorded {}): catching up", *o.back().away_s,
+                   continuity_.last_step());
+    }
+    return;
+  }
+  if (end_) return;  // the world leaving after its end marker is no outage
+  continuity_.link_down(fmt::format("{:%Y-%m-%dT%H:%M:%S}Z", fmt::gmtime(std::time(nullptr))), since_start);
+  spdlog::warn("the world is unheard after step {}: waiting up to {:.1f} s for it to come back", continuity_.last_step(),
+               world_grace_s_);
+}
+
+void ObserverNode::report_world_link() {
+  if (!continuity_.anything_to_report()) return;
+  for (const auto& g : continuity_.gaps()) {
+    spdlog::warn("record gap: steps {} to {} missing", g.from_step, g.to_step ? std::to_string(*g.to_step) : "the end");
+  }
+  const auto file = out_dir_ / "world_link.json";
+  std::ofstream out(file);
+  out << to_json(continuity_, writer_ ? writer_->record().info.dt_s : 0.0);
   if (!out) spdlog::error("cannot write {}", file.string());
 }
 

@@ -4,10 +4,12 @@
 // robots). Samples are converted on the DDS threads and written to the run
 // directory on the main thread, in arrival order per topic.
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "debug_frame_tally.hpp"
+#include "record_continuity.hpp"
 #include "shoal/dds/participant.hpp"
 #include "shoal/observer/run_writer.hpp"
 #include "shoal/observer_app/convert.hpp"
@@ -25,8 +28,13 @@ namespace shoal::observer_app {
 
 class ObserverNode {
  public:
+  /// With `write_mcap`, the run directory also gets run.mcap at the end (what
+  /// shoal-plot --mcap writes), from what was recorded. `world_grace_s`: how
+  /// long the world's writer may stay unmatched (a partition past the DDS
+  /// lease) before the world counts as lost; 0: at once.
   /// @throws dds::DdsError at set-up
-  ObserverNode(std::filesystem::path out_dir, const dds::ParticipantOptions& participant);
+  ObserverNode(std::filesystem::path out_dir, const dds::ParticipantOptions& participant, bool write_mcap = false,
+               double world_grace_s = 0.0);
   ~ObserverNode();
   ObserverNode(const ObserverNode&) = delete;
   ObserverNode& operator=(const ObserverNode&) = delete;
@@ -45,7 +53,11 @@ class ObserverNode {
     std::uint32_t topic_robot = 0;
     std::string why;
   };
-  using Item = std::variant<RunInfo, WorldState, EndMarker, Landscape, RefusedFrame>;
+  /// The world's state writer matched again (up) or unmatched within the grace (down).
+  struct LinkChange {
+    bool up = false;
+  };
+  using Item = std::variant<RunInfo, WorldState, EndMarker, Landscape, RefusedFrame, LinkChange>;
   class Feed;
 
   /// Creates the participant and the readers of the world's topics.
@@ -57,6 +69,9 @@ class ObserverNode {
   /// debug_frames.json and a warning per robot whose frames are not all in.
   void report_debug_frames();
   void handle(Item& item);
+  void handle_link(const LinkChange& change);
+  /// world_link.json when the link was down, a step is missing or repeats came.
+  void report_world_link();
   void start_recording(const RunInfo& info);
   /// Waits (bounded) until the agents closed their debug writers, so their
   /// last frames are in.
@@ -65,6 +80,7 @@ class ObserverNode {
 
   std::filesystem::path out_dir_;
   dds::ParticipantOptions participant_options_;
+  bool write_mcap_ = false;
   std::optional<observer::RunWriter> writer_;
   std::vector<WorldState> early_states_;     ///< arrived before RunInfo
   std::vector<Landscape> early_landscapes_;
@@ -72,6 +88,10 @@ class ObserverNode {
   std::int64_t states_written_ = 0;
   std::optional<DebugFrameTally> debug_tally_;
   std::int64_t refused_frames_ = 0;
+  RecordContinuity continuity_;
+  std::map<std::uint32_t, std::int64_t> last_frame_step_;  ///< per robot: repeats after a partition are dropped
+  double world_grace_s_ = 0.0;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 
   std::mutex mutex_;
   std::condition_variable changed_;
@@ -79,7 +99,9 @@ class ObserverNode {
   bool stop_requested_ = false;
   bool world_seen_ = false;
   bool world_gone_ = false;
+  std::optional<std::chrono::steady_clock::time_point> world_absent_since_;  ///< within the grace
   int debug_writers_ = 0;
+  int rejoins_ = 0;  ///< because the handshake with the world stalled
   std::vector<std::uint32_t> debug_matched_;  ///< robots whose debug writer was ever matched
 
   std::vector<std::unique_ptr<Feed>> feeds_;  ///< listeners: outlive the participant

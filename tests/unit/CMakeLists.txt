@@ -33,6 +33,7 @@ shoal_unit_test(shoal_agent_tests
     agent/param_registry_test.cpp
     agent/world_agreement_test.cpp
     agent/shoal_rules_test.cpp
+    agent/unchanged_work_test.cpp
   LIBS shoal::agent OpenSSL::Crypto)
 
 shoal_unit_test(shoal_world_tests
@@ -71,6 +72,9 @@ if(SHOAL_BUILD_DDS)
       dds/wire_roundtrip_test.cpp
       dds/security_test.cpp
       dds/agent_session_test.cpp
+      dds/announced_name_test.cpp
+      dds/exit_without_teardown_test.cpp
+      dds/stall_backoff_test.cpp
       dds/shoal_msgs_cdr_test.cpp
       dds/ros2_names_test.cpp
       dds/type_objects_test.cpp
@@ -78,12 +82,16 @@ if(SHOAL_BUILD_DDS)
       ${PROJECT_SOURCE_DIR}/world/app/agent_inbox_test.cpp
       ${PROJECT_SOURCE_DIR}/world/app/silence_watch.cpp
       ${PROJECT_SOURCE_DIR}/world/app/silence_watch_test.cpp
+      ${PROJECT_SOURCE_DIR}/world/app/revocation_watch.cpp
+      ${PROJECT_SOURCE_DIR}/world/app/revocation_watch_test.cpp
       ${PROJECT_SOURCE_DIR}/observer/app/debug_frame_check_test.cpp
       ${PROJECT_SOURCE_DIR}/observer/app/debug_frame_tally.cpp
       ${PROJECT_SOURCE_DIR}/observer/app/debug_frame_tally_test.cpp
+      ${PROJECT_SOURCE_DIR}/observer/app/record_continuity.cpp
+      ${PROJECT_SOURCE_DIR}/observer/app/record_continuity_test.cpp
       ${PROJECT_SOURCE_DIR}/tests/rigs/audit/audit_rules_test.cpp
     LIBS shoal::dds_runtime shoal::contract_wire shoal::agent_wire_convert shoal::world_wire_convert
-         shoal::observer_wire_convert shoal_audit_rules nlohmann_json::nlohmann_json
+         shoal::observer_wire_convert shoal_audit_rules nlohmann_json::nlohmann_json OpenSSL::Crypto
     LABELS dds)
 endif()
 

@@ -10,10 +10,11 @@ shoal_warnings(shoal_world_wire_convert)
 add_executable(shoal-world
   main.cpp
   agent_inbox.cpp
+  revocation_watch.cpp
   silence_watch.cpp
   world_bus.cpp
   world_loop.cpp
   world_report.cpp)
 target_link_libraries(shoal-world PRIVATE shoal::world_wire_convert shoal::world shoal::contract shoal::contract_wire
-                      shoal::dds_runtime nlohmann_json::nlohmann_json)
+                      shoal::dds_runtime nlohmann_json::nlohmann_json OpenSSL::Crypto)
 shoal_warnings(shoal-world)

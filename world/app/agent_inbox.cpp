@@ -29,6 +29,10 @@ AgentInbox::AgentInbox(std::vector<std::uint32_t> robot_ids)
 
 Admission AgentInbox::admit_locked(std::size_t index, const WriterId& writer) {
   Slot& slot = slots_[index];
+  if (slot.revoked) {
+    ++ignored_.revoked;
+    return Admission::Refused;
+  }
   if (slot.owner == writer) return Admission::Owner;
   if (!slot.owner && !slot.banned.count(writer)) {
     // Claiming a robot someone owned before (it was released) is a rejoin.
@@ -116,6 +120,35 @@ bool AgentInbox::post_writer_gone(std::size_t index, const WriterId& writer) {
   slot.latest.reset();
   changed_.notify_all();
   return true;
+}
+
+void AgentInbox::revoke(std::size_t index) {
+  std::lock_guard lock(mutex_);
+  Slot& slot = slots_[index];
+  slot.revoked = true;
+  slot.owner.reset();
+  slot.latest.reset();
+  slot.answer.reset();
+  slot.rejoin_pending = false;
+  if (notices_.size() < kMaxNotices) {
+    notices_.push_back({EventKind::CommandRejected, robot_ids_[index], expected_step_,
+                        "certificate revoked: every command for this robot is refused from now on"});
+  }
+}
+
+bool AgentInbox::revoked(std::size_t index) const {
+  std::lock_guard lock(mutex_);
+  return slots_[index].revoked;
+}
+
+void AgentInbox::refuse_identity(std::size_t index, const WriterId& writer) {
+  std::lock_guard lock(mutex_);
+  ++ignored_.foreign_identity;
+  if (!slots_[index].refused.insert(writer).second || notices_.size() >= kMaxNotices) return;
+  notices_.push_back({EventKind::CommandRejected, robot_ids_[index], expected_step_,
+                      fmt::format("commands of writer {} refused: its GUID does not derive from the robot's "
+                                  "certificate subject (not authenticated as this robot)",
+                                  to_string(writer))});
 }
 
 void AgentInbox::release(std::size_t index) {

@@ -50,6 +50,8 @@ struct IgnoredCommands {
   std::int64_t duplicate = 0;      ///< a second answer to the same step
   std::int64_t foreign_writer = 0; ///< from a writer that does not own the robot
   std::int64_t wrong_id = 0;       ///< naming another robot id than its topic's
+  std::int64_t revoked = 0;        ///< for a robot whose certificate was revoked during the run
+  std::int64_t foreign_identity = 0; ///< from a writer not authenticated with the robot's subject
 };
 
 class AgentInbox {
@@ -96,6 +98,14 @@ class AgentInbox {
   /// Sleeps until `deadline` unless interrupted. @return false if interrupted
   bool sleep_until(Clock::time_point deadline);
 
+  /// The robot's certificate was revoked: from now on every writer's hellos
+  /// and commands for it are refused (counted as `revoked`), for good.
+  void revoke(std::size_t index);
+  bool revoked(std::size_t index) const;
+  /// A sample for robot `index` came from a writer whose GUID does not derive
+  /// from the robot's certificate subject: refused, noted once per writer.
+  void refuse_identity(std::size_t index, const WriterId& writer);
+
   /// The robot was declared lost: its owner (if any) no longer owns it, its
   /// latest command is dropped, and the next writer heard claims it.
   void release(std::size_t index);
@@ -120,6 +130,7 @@ class AgentInbox {
     std::set<WriterId> refused;      ///< writers already told why (logged once)
     std::set<WriterId> banned;       ///< claimed after a release, then stayed silent
     bool rejoin_pending = false;
+    bool revoked = false;
     std::optional<Hello> hello;
     bool sensor_matched = false;
     std::optional<Command> answer;   ///< lock-step answer to expected_step_

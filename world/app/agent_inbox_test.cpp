@@ -258,5 +258,34 @@ TEST(AgentInbox, GivenAFloodOfBadCommandsWhenTakingNoticesThenTheyAreCappedButAl
   EXPECT_LE(notices.size(), 64u);
 }
 
+TEST(AgentInbox, RevokedRobotRefusesEveryWriterForGood) {
+  AgentInbox inbox(ids(2));
+  inbox.expect(0, {true, true});
+  EXPECT_EQ(inbox.post_command(0, writer(1), answer(1, 0)), Admission::Claimed);
+  inbox.revoke(0);
+  EXPECT_TRUE(inbox.revoked(0));
+  EXPECT_FALSE(inbox.revoked(1));
+  inbox.expect(1, {false, true});
+  EXPECT_EQ(inbox.post_command(0, writer(1), answer(1, 1)), Admission::Refused) << "its owner";
+  EXPECT_EQ(inbox.post_hello(0, writer(2), Hello{}), Admission::Refused) << "a new participant";
+  inbox.release(0);  // declared lost too: still nobody may claim it
+  EXPECT_EQ(inbox.post_command(0, writer(3), answer(1, 1)), Admission::Refused);
+  EXPECT_FALSE(inbox.rejoin_pending(0));
+  EXPECT_FALSE(inbox.take_answers()[0].has_value());
+  EXPECT_EQ(inbox.ignored().revoked, 3);
+  EXPECT_EQ(inbox.post_command(1, writer(4), answer(2, 1)), Admission::Claimed) << "the other robot is unaffected";
+  const auto notices = inbox.take_notices();
+  ASSERT_EQ(notices.size(), 1u);
+  EXPECT_EQ(notices[0].robot_id, 1u);
+}
+
+TEST(AgentInbox, WriterOfAnotherIdentityIsCountedAndNotedOnce) {
+  AgentInbox inbox(ids(1));
+  inbox.refuse_identity(0, writer(7));
+  inbox.refuse_identity(0, writer(7));
+  EXPECT_EQ(inbox.ignored().foreign_identity, 2);
+  EXPECT_EQ(inbox.take_notices().size(), 1u);
+}
+
 }  // namespace
 }  // namespace shoal::world_app

@@ -1,8 +1,11 @@
 // shoal-world: the truth (physics, sensing, events) as its own process. Each
 // agent gets only its own sensor view; the observer gets the ground truth.
 
+#include <algorithm>
 #include <atomic>
+#include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -14,6 +17,7 @@
 #include "shoal/dds/process_main.hpp"
 #include "shoal/dds/run_guarded.hpp"
 #include "shoal/dds/stop_signal.hpp"
+#include "shoal/security/security_files.hpp"
 #include "shoal/world/scenario_loader.hpp"
 #include "shoal/world/world.hpp"
 #include "world_bus.hpp"
@@ -74,9 +78,35 @@ int run(int argc, char** argv) {
   }
 
   return dds::run_guarded([&] {
+    // Secure runs whose bundle holds the agents' certificates (peers/): the
+    // CRL is read again while running and every command's writer must carry
+    // its robot's subject.
+    std::optional<world_app::RevocationWatch> revocations;
+    if (!common.secure_dir.empty()) {
+      const std::filesystem::path dir = common.secure_dir;
+      std::vector<std::optional<std::filesystem::path>> certs;
+      for (auto id : ids) {
+        // A bundle's peers/, or a whole credentials directory's agent_<id>/.
+        const auto in_bundle = dir / "peers" / (security::agent_identity(id) + ".cert.pem");
+        const auto in_full = dir / security::agent_identity(id) / "cert.pem";
+        certs.push_back(std::filesystem::exists(in_bundle) ? std::optional(in_bundle)
+                        : std::filesystem::exists(in_full) ? std::optional(in_full)
+                                                           : std::nullopt);
+      }
+      if (std::ranges::any_of(certs, [](const auto& c) { return c.has_value(); })) {
+        revocations.emplace(dir / "identity_ca.cert.pem", dir / "identity_ca.crl.pem", certs);
+        loop.revocations = &*revocations;
+        spdlog::info("revocation while running: watching {} for the agents' certificates",
+                     (dir / "identity_ca.crl.pem").string());
+      } else {
+        spdlog::info("no agent certificates in {} (peers/ or agent_<id>/): the CRL is read only at start (by Fast DDS)",
+                     dir.string());
+      }
+    }
     world_app::AgentInbox inbox(ids);
     const world_app::EnforcedLimits limits{world->scenario().sensing_range, world->scenario().max_speed};
-    world_app::WorldBus bus(ids, limits, dds::participant_options(common, topics::kWorldParticipant), inbox);
+    world_app::WorldBus bus(ids, limits, dds::participant_options(common, topics::kWorldParticipant), inbox,
+                             revocations ? &*revocations : nullptr);
     // First signal: end the run (end markers, linger). Second: stop lingering.
     std::atomic<bool> abort_linger{false};
     const auto handler = stop_signal.on_stop([&inbox, &abort_linger](int sig) {

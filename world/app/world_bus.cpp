@@ -41,7 +41,8 @@ WriterId writer_id(const eprosima::fastrtps::rtps::InstanceHandle_t& handle) {
 /// Listens to one robot's cmd reader and sensor writer.
 class WorldBus::AgentLink : public fdds::DataReaderListener, public fdds::DataWriterListener {
  public:
-  AgentLink(std::size_t index, std::uint32_t id, AgentInbox& inbox) : index_(index), id_(id), inbox_(inbox) {}
+  AgentLink(std::size_t index, std::uint32_t id, AgentInbox& inbox, const RevocationWatch* identities)
+      : index_(index), id_(id), inbox_(inbox), identities_(identities) {}
 
   void on_data_available(fdds::DataReader* reader) override {
     // Local sample: receive threads of different transports may call in at once.
@@ -50,6 +51,10 @@ class WorldBus::AgentLink : public fdds::DataReaderListener, public fdds::DataWr
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       const WriterId writer = writer_id(info.publication_handle);
+      if (identities_ && !identities_->writer_has_subject(index_, writer)) {
+        inbox_.refuse_identity(index_, writer);
+        continue;
+      }
       Admission admission;
       if (sample.kind() == wire::COMMAND_HELLO) {
         if (sample.robot_id() != id_) {
@@ -90,10 +95,12 @@ class WorldBus::AgentLink : public fdds::DataReaderListener, public fdds::DataWr
   std::size_t index_;
   std::uint32_t id_;
   AgentInbox& inbox_;
+  const RevocationWatch* identities_;
 };
 
 WorldBus::WorldBus(const std::vector<std::uint32_t>& robot_ids, const EnforcedLimits& limits,
-                   const dds::ParticipantOptions& participant, AgentInbox& inbox)
+                   const dds::ParticipantOptions& participant, AgentInbox& inbox,
+                   const RevocationWatch* identities)
     : robot_ids_(robot_ids) {
   // Every view carries them; to_wire() fills every other field of the buffer.
   view_buffer_.sensing_range(limits.sensing_range);
@@ -107,7 +114,7 @@ WorldBus::WorldBus(const std::vector<std::uint32_t>& robot_ids, const EnforcedLi
   end_writer_ = participant_->create_writer(end, dds::profiles::kRecordWriter);
   for (std::size_t i = 0; i < robot_ids_.size(); ++i) {
     const std::uint32_t id = robot_ids_[i];
-    links_.push_back(std::make_unique<AgentLink>(i, id, inbox));
+    links_.push_back(std::make_unique<AgentLink>(i, id, inbox, identities));
     auto* sensor = participant_->topic<wire::SensorViewPubSubType>(topics::sensor(id));
     auto* cmd = participant_->topic<wire::CommandPubSubType>(topics::command(id));
     sensor_writers_.push_back(participant_->create_writer(sensor, dds::profiles::kControlWriter, links_.back().get()));

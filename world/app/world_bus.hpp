@@ -15,6 +15,7 @@
 #include <shoal/wire/sensor_view.h>
 
 #include "agent_inbox.hpp"
+#include "revocation_watch.hpp"
 #include "shoal/contract/sensor_view.hpp"
 #include "shoal/contract/world_state.hpp"
 #include "shoal/dds/participant.hpp"
@@ -30,9 +31,13 @@ struct EnforcedLimits {
 
 class WorldBus {
  public:
+  /// `identities` (secure runs with the agents' certificates, else null):
+  /// commands from a writer not authenticated with the robot's subject are
+  /// refused. It must outlive the bus.
   /// @throws dds::DdsError at set-up
   WorldBus(const std::vector<std::uint32_t>& robot_ids, const EnforcedLimits& limits,
-           const dds::ParticipantOptions& participant, AgentInbox& inbox);
+           const dds::ParticipantOptions& participant, AgentInbox& inbox,
+           const RevocationWatch* identities = nullptr);
   ~WorldBus();
   WorldBus(const WorldBus&) = delete;
   WorldBus& operator=(const WorldBus&) = delete;

@@ -106,8 +106,30 @@ std::vector<std::uint32_t> still_lost(const std::vector<AgentLoss>& losses) {
   return ids;
 }
 
-void publish_step_views(world::World& world, WorldBus& bus) {
-  for (std::size_t i = 0; i < world.robot_count(); ++i) bus.publish_view(i, world.sense(i));
+/// A revoked robot gets no more views: its agent learns nothing more of the world.
+void publish_step_views(world::World& world, WorldBus& bus, const AgentInbox& inbox, SensorView& view) {
+  for (std::size_t i = 0; i < world.robot_count(); ++i) {
+    if (inbox.revoked(i)) continue;
+    world.sense_into(i, view);
+    bus.publish_view(i, view);
+  }
+}
+
+/// Reads the CRL again if it changed; a newly revoked robot is lost for good.
+void apply_revocations(world::World& world, AgentInbox& inbox, const LoopOptions& options, LoopResult& result) {
+  if (!options.revocations) return;
+  for (const Revocation& r : options.revocations->poll()) {
+    const std::uint32_t id = world.robot_id(r.index);
+    const double now = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    spdlog::warn("step {}: agent {}: certificate {} ({}) revoked: its commands are refused from now on", world.step(),
+                 id, r.serial, r.subject);
+    inbox.revoke(r.index);
+    if (!world.is_lost(r.index)) {
+      world.mark_lost(r.index, fmt::format("certificate revoked (serial {}, {})", r.serial, r.subject));
+      note_lost(result, id, world.step(), world.time());
+    }
+    result.revocations.push_back({id, r.subject, r.serial, world.step(), world.time(), now});
+  }
 }
 
 /// The world's record of what it refused, with the state it publishes.
@@ -124,14 +146,16 @@ void lockstep(world::World& world, WorldBus& bus, AgentInbox& inbox, const LoopO
               LoopResult& result) {
   const std::size_t n = world.robot_count();
   std::vector<bool> needed(n);
+  SensorView view;  // reused for every view of the run
   Clock::duration clean_step{};  // the last step that needed no resend
   while (!world.finished() && !inbox.interrupted()) {
+    apply_revocations(world, inbox, options, result);
     const std::int64_t k = world.step();
     const auto step_begin = Clock::now();
     // A lost robot whose id a new writer claimed gets one step's wait to answer.
     for (std::size_t i = 0; i < n; ++i) needed[i] = !world.is_lost(i) || inbox.rejoin_pending(i);
     inbox.expect(k, needed);
-    publish_step_views(world, bus);
+    publish_step_views(world, bus, inbox, view);
     // Views and commands may be best-effort samples: when answers are late, the
     // same views again (a repeated view gets the same answer), every
     // resend_after until the step timeout. resend_after is twice the last step
@@ -146,7 +170,8 @@ void lockstep(world::World& world, WorldBus& bus, AgentInbox& inbox, const LoopO
     while (!(answered = inbox.wait_for_answers(std::min(deadline, Clock::now() + resend_after))) &&
            !inbox.interrupted() && Clock::now() < deadline) {
       for (std::size_t i : inbox.unanswered()) {
-        bus.publish_view(i, world.sense(i));
+        world.sense_into(i, view);
+        bus.publish_view(i, view);
         ++result.resent_views;
       }
     }
@@ -191,11 +216,17 @@ void realtime(world::World& world, WorldBus& bus, AgentInbox& inbox, const LoopO
   const auto period = to_clock(world.scenario().dt / options.rate);
   const auto silence = to_clock(options.step_timeout_s);
   SilenceWatch watch(n);
+  // The step each robot was last declared lost at: any answer to a later view is a rejoin,
+  // fresh or a tick late, by the same rule that kept it live before (an agent that answers
+  // every view one tick late is slow, not lost; it must not stay lost for good).
+  std::vector<std::int64_t> lost_at(n, -1);
+  SensorView view;  // reused for every view of the run
   auto tick = Clock::now();
   while (!world.finished() && !inbox.interrupted()) {
+    apply_revocations(world, inbox, options, result);
     const std::int64_t k = world.step();
     inbox.set_current_step(k);
-    publish_step_views(world, bus);
+    publish_step_views(world, bus, inbox, view);
     watch.views_sent(k, Clock::now());
     tick += period;
     if (!inbox.sleep_until(tick)) break;
@@ -206,12 +237,13 @@ void realtime(world::World& world, WorldBus& bus, AgentInbox& inbox, const LoopO
       auto& c = commands[i];
       const bool fresh = c && c->step == k;
       if (c) watch.answered(i, c->step);
+      if (c && world.is_lost(i) && c->step > lost_at[i]) {
+        spdlog::info("step {}: agent {} answers again: rejoined{}", k, id, fresh ? "" : " (a tick late)");
+        world.mark_rejoined(i);
+        note_rejoined(result, id, k, world.time());
+        inbox.end_rejoin(i, true);
+      }
       if (fresh) {
-        if (world.is_lost(i)) {
-          spdlog::info("step {}: agent {} answers again: rejoined", k, id);
-          world.mark_rejoined(i);
-          note_rejoined(result, id, k, world.time());
-        }
         inbox.end_rejoin(i, true);
       } else if (c) {
         ++result.stale_commands;
@@ -222,6 +254,7 @@ void realtime(world::World& world, WorldBus& bus, AgentInbox& inbox, const LoopO
       if (!fresh && !world.is_lost(i) && watch.silent_for(i, now) > silence) {
         spdlog::warn("step {}: agent {} silent for {:.1f} s: declared lost", k, id, options.step_timeout_s);
         world.mark_lost(i, fmt::format("no fresh command for {} s", options.step_timeout_s));
+        lost_at[i] = k;
         inbox.release(i);
         note_lost(result, id, k, world.time());
       }

@@ -19,6 +19,17 @@ struct LoopOptions {
   double rate = 1.0;             ///< real time: simulated seconds per wall-clock second
   double start_timeout_s = 30.0; ///< for every agent to announce itself
   double step_timeout_s = 5.0;   ///< silence after which an agent is declared lost
+  RevocationWatch* revocations = nullptr;  ///< secure runs: the CRL, re-read while running
+};
+
+/// A robot refused for good because the CRL began to list its certificate.
+struct AgentRevocation {
+  std::uint32_t robot = 0;
+  std::string subject;
+  std::string serial;
+  std::int64_t step = 0;       ///< the first step it no longer took part in
+  double time_s = 0.0;         ///< simulated time of that step
+  double detected_epoch_s = 0.0;  ///< system clock when the world read the CRL listing it
 };
 
 /// One spell of a robot declared lost, and its rejoin if its agent answered again.
@@ -46,6 +57,7 @@ struct LoopResult {
   std::vector<AgentLoss> losses;      ///< every declared loss, in order, with its rejoin
   std::vector<std::uint32_t> lost_robots;  ///< still lost at the end (a rejoined robot is not)
   std::int64_t rejoins = 0;           ///< lost robots whose agent answered again
+  std::vector<AgentRevocation> revocations;  ///< robots revoked while running, in order
   double start_wait_s = 0.0;     ///< wall time of the start barrier
   double run_wall_s = 0.0;       ///< wall time from step 0 to the last state
   double stepping_began_epoch_s = 0.0;  ///< system clock at step 0, to cut profiles to the steps

@@ -33,7 +33,9 @@ void write_world_report(const std::filesystem::path& dir, const LoopResult& r, c
                            {"future_step", r.ignored.future_step},
                            {"duplicate", r.ignored.duplicate},
                            {"foreign_writer", r.ignored.foreign_writer},
-                           {"wrong_id", r.ignored.wrong_id}};
+                           {"wrong_id", r.ignored.wrong_id},
+                           {"revoked", r.ignored.revoked},
+                           {"foreign_identity", r.ignored.foreign_identity}};
   j["lost_robots"] = r.lost_robots;
   nlohmann::ordered_json losses = nlohmann::ordered_json::array();
   for (const auto& l : r.losses) {
@@ -47,6 +49,16 @@ void write_world_report(const std::filesystem::path& dir, const LoopResult& r, c
   }
   j["losses"] = std::move(losses);
   j["rejoins"] = r.rejoins;
+  nlohmann::ordered_json revocations = nlohmann::ordered_json::array();
+  for (const auto& v : r.revocations) {
+    revocations.push_back({{"robot", v.robot},
+                           {"subject", v.subject},
+                           {"serial", v.serial},
+                           {"step", v.step},
+                           {"time_s", v.time_s},
+                           {"detected_epoch_s", v.detected_epoch_s}});
+  }
+  j["revocations"] = std::move(revocations);
   j["all_acknowledged"] = c.all_acknowledged;
   std::filesystem::create_directories(dir);
   const auto file = dir / "world.json";

@@ -45,9 +45,26 @@ void AgentSession::end_marker_arrived() {
   if (!over()) become(State::Ended);
 }
 
-void AgentSession::world_matched() {
+void AgentSession::set_world_grace(std::chrono::duration<double> grace) {
+  std::lock_guard lock(mutex_);
+  world_grace_ = grace;
+}
+
+std::optional<std::chrono::duration<double>> AgentSession::world_matched() {
   std::lock_guard lock(mutex_);
   world_seen_ = true;
+  if (!world_absent_since_) return std::nullopt;
+  const std::chrono::duration<double> away = std::chrono::steady_clock::now() - *world_absent_since_;
+  world_absent_since_.reset();
+  changed_.notify_all();
+  return away;
+}
+
+void AgentSession::world_absent() {
+  std::lock_guard lock(mutex_);
+  if (over() || world_absent_since_) return;
+  world_absent_since_ = std::chrono::steady_clock::now();
+  changed_.notify_all();
 }
 
 bool AgentSession::world_left() const {
@@ -92,7 +109,16 @@ void AgentSession::wait_for_first_view(std::chrono::duration<double> start_timeo
 int AgentSession::wait_until_over() {
   {
     std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return over(); });
+    while (!over()) {
+      if (!world_absent_since_) {
+        changed_.wait(lock, [&] { return over() || world_absent_since_.has_value(); });
+        continue;
+      }
+      const auto give_up = *world_absent_since_ +
+                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(world_grace_);
+      if (changed_.wait_until(lock, give_up, [&] { return over() || !world_absent_since_; })) continue;
+      become(State::WorldLost);  // the world stayed away for the whole grace
+    }
   }
   return *exit_code();
 }

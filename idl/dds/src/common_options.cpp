@@ -5,6 +5,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "shoal/dds/announced_name.hpp"
 #include "shoal/dds/dds_error.hpp"
 #include "shoal/dds/qos_profiles.hpp"
 
@@ -18,7 +19,8 @@ void add_common_options(CLI::App& app, CommonOptions& options) {
                  "Fast DDS XML profiles file (default: $FASTDDS_DEFAULT_PROFILES_FILE, else "
                  "<bin>/../share/shoal/qos/shoal.xml)")
       ->check(CLI::ExistingFile);
-  app.add_option("--transport", options.transport, std::string("DDS transports: ") + kTransportNames)
+  app.add_option("--transport", options.transport,
+                 std::string("DDS transports: ") + kTransportNames + " (with --secure, default means UDPv4 only)")
       ->check(CLI::IsMember({"default", "udp", "shm"}))
       ->capture_default_str();
   app.add_option("--udp-loss", options.udp_loss_percent,
@@ -29,6 +31,10 @@ void add_common_options(CLI::App& app, CommonOptions& options) {
                  "free, which stops near 100 participants per host and domain)")
       ->check(CLI::Range(-1, kMaxParticipantId))
       ->capture_default_str();
+  app.add_option("--participant-name", options.participant_name,
+                 "name announced in DDS discovery (default: the role, e.g. shoal-agent-5, which anyone who sees "
+                 "discovery can read); 'anonymous': a random name that reveals neither role nor robot id")
+      ->check([](const std::string& v) { return participant_name_problem(v).value_or(""); });
   app.add_option("--secure", options.secure_dir,
                  "DDS-Security credentials directory (deploy/security/make-credentials.sh); off when absent")
       ->check(CLI::ExistingDirectory);
@@ -52,6 +58,7 @@ ParticipantOptions participant_options(const CommonOptions& options, std::string
   const auto file = load_qos_profiles(explicit_file);
   spdlog::debug("QoS profiles from {}", file.string());
   ParticipantOptions p;
+  p.announced_name = announced_name(options.participant_name, name);
   p.name = std::move(name);
   p.domain_id = options.domain_id;
   p.transport = transport_from_string(options.transport).value_or(Transport::Default);

@@ -1,5 +1,7 @@
 #include "shoal/dds/discovery_log.hpp"
 
+#include "shoal/dds/announced_name.hpp"
+
 #include <sstream>
 
 #include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
@@ -66,16 +68,33 @@ void DiscoveryLog::onParticipantAuthentication(eprosima::fastdds::dds::DomainPar
 }
 #endif
 
-std::optional<DiscoveryLog::Clock::duration> DiscoveryLog::unauthenticated_for(std::string_view name) const {
+template <class NameMatches>
+std::optional<DiscoveryLog::Clock::duration> DiscoveryLog::longest_unauthenticated(NameMatches matches) const {
   std::lock_guard lock(mutex_);
   std::optional<Clock::duration> longest;
   const auto now = Clock::now();
   for (const auto& [prefix, peer] : peers_) {
-    if (peer.name != name || peer.authenticated) continue;
+    if (peer.authenticated || !matches(peer.name)) continue;
     const auto waited = now - peer.discovered;
     if (!longest || waited > *longest) longest = waited;
   }
   return longest;
+}
+
+std::optional<DiscoveryLog::Clock::duration> DiscoveryLog::unauthenticated_for(std::string_view name) const {
+  return longest_unauthenticated([name](const std::string& peer) { return peer == name; });
+}
+
+std::optional<DiscoveryLog::Clock::duration> DiscoveryLog::anonymous_unauthenticated_for() const {
+  return longest_unauthenticated([](const std::string& peer) { return is_anonymous_name(peer); });
+}
+
+bool DiscoveryLog::present(std::string_view name) const {
+  std::lock_guard lock(mutex_);
+  for (const auto& [prefix, peer] : peers_) {
+    if (peer.name == name) return true;
+  }
+  return false;
 }
 
 bool DiscoveryLog::authenticated(std::string_view name) const {

@@ -9,6 +9,7 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
+#include "shoal/dds/announced_name.hpp"
 #include "shoal/dds/dds_error.hpp"
 #include "shoal/dds/discovery_log.hpp"
 #include "shoal/dds/qos_profiles.hpp"
@@ -23,7 +24,7 @@ using eprosima::fastrtps::types::ReturnCode_t;
 }  // namespace
 
 Participant::Participant(const ParticipantOptions& options)
-    : name_(options.name), secure_(options.security.enabled()) {
+    : name_(options.name), secure_(options.security.enabled()), anonymous_(is_anonymous_name(options.announced_name)) {
   // Before the participant's threads exist: they read the type objects.
   wire_types::register_type_objects();
   auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -31,12 +32,19 @@ Participant::Participant(const ParticipantOptions& options)
   if (factory->get_participant_qos_from_profile(profiles::kParticipant, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError(std::string("QoS profile '") + profiles::kParticipant + "' is not loaded");
   }
-  qos.name(options.name);
+  qos.name(options.announced_name.empty() ? options.name : options.announced_name);
   // Answer type lookup requests, so a DynamicTypes tool that read a writer's
   // TypeInformation can fetch the type objects it names. Set here, not in the
   // profile: Fast DDS 2.9.1's XML parser has no element for typelookup_config.
   qos.wire_protocol().builtin.typelookup_config.use_server = true;
-  apply_transport(options.transport, qos, options.udp_loss_percent);
+  // A secure run keeps off shared memory unless told otherwise: the handshake's
+  // certificates and permissions documents (which name every robot's topics)
+  // would lie in plaintext in /dev/shm segments any local user can read, and
+  // UDP only is faster here anyway (deploy/bench.sh). A profile with its own
+  // transports (deploy/hosts/make-profile.sh: UDPv4 only) is left as it is.
+  Transport transport = options.transport;
+  if (secure_ && transport == Transport::Default && qos.transport().use_builtin_transports) transport = Transport::Udp;
+  apply_transport(transport, qos, options.udp_loss_percent);
   if (options.participant_id >= 0) qos.wire_protocol().participant_id = options.participant_id;
   for (const auto& [key, value] : security_properties(options.security, options.name)) {
     qos.properties().properties().emplace_back(key, value);
@@ -65,11 +73,15 @@ Participant::Participant(const ParticipantOptions& options)
   }
 }
 
-bool Participant::handshake_stalled_with(std::string_view peer_name) const {
-  constexpr auto kStall = std::chrono::seconds(5);
+bool Participant::handshake_stalled_with(std::string_view peer_name,
+                                         std::chrono::steady_clock::duration stall) const {
   if (!secure_) return false;
-  const auto waited = discovery_.unauthenticated_for(peer_name);
-  if (!waited || *waited < kStall) return false;
+  auto waited = discovery_.unauthenticated_for(peer_name);
+  // Anonymous, this process cannot tell which peer is `peer_name` before it
+  // authenticates: a stall with any peer of random name counts (only ever
+  // asked before the run starts, so a needless rejoin loses nothing).
+  if (!waited && anonymous_ && !discovery_.present(peer_name)) waited = discovery_.anonymous_unauthenticated_for();
+  if (!waited || *waited < stall) return false;
   spdlog::warn("the secure handshake with {} stalled for {:.1f} s", peer_name,
                std::chrono::duration<double>(*waited).count());
   return true;
@@ -79,6 +91,7 @@ bool Participant::secure_peer_missing_after(std::string_view peer_name,
                                             std::chrono::steady_clock::duration wait) const {
   if (!secure_ || !logs_discovery_ || std::chrono::steady_clock::now() - created_ < wait) return false;
   if (discovery_.authenticated(peer_name)) return false;
+  if (anonymous_ && !discovery_.present(peer_name)) return false;  // cannot tell which peer it would be
   spdlog::warn("no authenticated {} {:.1f} s after joining", peer_name,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - created_).count());
   return true;

@@ -11,6 +11,7 @@
 
 #include "shoal/agent/params_io.hpp"
 #include "shoal/agent_app/convert.hpp"
+#include "shoal/dds/writer_match.hpp"
 #include "shoal/contract/topics.hpp"
 #include "shoal/dds/exit_codes.hpp"
 #include "shoal/dds/qos_profiles.hpp"
@@ -79,6 +80,10 @@ int FaultNode::run() {
                   session_.world_seen() ? " (the world is there)" : " (no world on this robot's sensor topic)");
   }
   const int code = session_.wait_until_over();
+  // as shoal-agent: a short run can end before the observer's debug reader matched
+  if (debug_writer_ && !dds::wait_for_reader(*debug_writer_, std::chrono::seconds(5))) {
+    spdlog::warn("no observer ever matched this robot's debug topic");
+  }
   if (debug_writer_ && debug_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0)) !=
                            ReturnCode_t::RETCODE_OK) {
     spdlog::warn("not every debug frame was acknowledged");

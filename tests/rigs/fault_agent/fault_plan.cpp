@@ -8,9 +8,9 @@
 namespace shoal::fault_agent {
 namespace {
 
-constexpr std::array<std::string_view, 11> kNames{
+constexpr std::array<std::string_view, 12> kNames{
     "nan-heading", "inf-speed", "nan-alpha",  "oversized-speed", "negative-speed", "bad-mode",
-    "future-step", "past-step", "foreign-id", "other-robot-id",  "huge-sample"};
+    "future-step", "past-step", "foreign-id", "other-robot-id",  "huge-sample", "late"};
 
 constexpr std::uint32_t kOutsideId = 999;  // no paper scenario has a robot 999
 constexpr std::size_t kHugeBytes = 200 * 1024;
@@ -74,6 +74,7 @@ std::vector<wire::Command> answers(const Command& honest, std::optional<Fault> f
       bad.robot_id(other_robot);
       return {bad, good};
     case Fault::HugeSample: bad.method(std::string(kHugeBytes, 'x')); return {bad};
+    case Fault::Late: bad.step(good.step() - 1); return {bad};
   }
   return {good};
 }

@@ -27,6 +27,7 @@ enum class Fault {
   ForeignId,       ///< first a command naming robot 999 (outside the scenario), then the honest one
   OtherRobotId,    ///< first a command naming another robot of the scenario, then the honest one
   HugeSample,      ///< the honest command padded with a 200 kB string: the world reads it as any other
+  Late,            ///< the honest command stamped with step k-1, as if it came one tick late (real time: stale)
 };
 
 /// Names as --faults takes them, in Fault order.

@@ -62,6 +62,10 @@ TEST(FaultPlan, GivenFaultsTheWorldMustIgnoreWhenAnsweringThenTheHonestCommandGo
   ASSERT_EQ(past.size(), 2u);
   EXPECT_EQ(past[0].step(), 9);
   EXPECT_EQ(past[1].step(), 8);
+  const auto late = answers(honest(9), Fault::Late, 1.4, 1);
+  ASSERT_EQ(late.size(), 1u);  // only the late one: the world never sees a fresh answer
+  EXPECT_EQ(late[0].step(), 8);
+  EXPECT_DOUBLE_EQ(late[0].speed(), honest(9).speed);
   const auto foreign = answers(honest(9), Fault::ForeignId, 1.4, 1);
   ASSERT_EQ(foreign.size(), 2u);
   EXPECT_EQ(foreign[0].robot_id(), 999u);
@@ -72,7 +76,7 @@ TEST(FaultPlan, GivenFaultsTheWorldMustIgnoreWhenAnsweringThenTheHonestCommandGo
 }
 
 TEST(FaultPlan, GivenEveryFaultNameWhenParsedThenItComesBack) {
-  for (int i = 0; i <= static_cast<int>(Fault::HugeSample); ++i) {
+  for (int i = 0; i <= static_cast<int>(Fault::Late); ++i) {
     const auto f = static_cast<Fault>(i);
     EXPECT_EQ(fault_from_string(to_string(f)), f);
   }

@@ -3,9 +3,12 @@
 // given (directories: each file in them) and then --random N generated
 // inputs: random bytes for byte targets, random mutations of the given files
 // for text targets. A property violation aborts; the input that did it is
-// saved first (--crash-file) so it can be replayed.
+// saved first (--crash-file) so it can be replayed. An input running longer
+// than --input-timeout is saved and fails the run too (libFuzzer's -timeout):
+// a hang is a finding, not a stalled CI job.
 
 #include <fcntl.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -47,6 +50,21 @@ extern "C" void save_input_and_die(int sig) {
   }
   std::signal(sig, SIG_DFL);
   std::raise(sig);
+}
+
+extern "C" void input_timed_out(int) {
+  static const char msg[] = "fuzz-replay: an input ran longer than --input-timeout (a hang or runaway work)\n";
+  const auto m = ::write(2, msg, sizeof msg - 1);
+  (void)m;
+  std::abort();  // save_input_and_die saves it
+}
+
+/// Arms (seconds > 0) or disarms (0) the one-shot per-input alarm.
+void arm_input_timer(double seconds) {
+  itimerval t{};
+  t.it_value.tv_sec = static_cast<time_t>(seconds);
+  t.it_value.tv_usec = static_cast<suseconds_t>((seconds - static_cast<double>(t.it_value.tv_sec)) * 1e6);
+  ::setitimer(ITIMER_REAL, &t, nullptr);
 }
 
 Bytes read_file(const fs::path& p) {
@@ -131,6 +149,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::size_t max_len = 4096;
   double max_seconds = 0.0;
+  double input_timeout = 10.0;
   app.add_option("--target", target_name, "controller, scenario or params")
       ->required()
       ->check(CLI::IsMember({"controller", "scenario", "params"}));
@@ -142,6 +161,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--max-seconds", max_seconds, "stop generating after this long (0: no limit)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--input-timeout", input_timeout, "an input running longer fails the run, saved (0: no limit) [s]")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--crash-file", g_crash_file, "where the input of a violation is saved")->capture_default_str();
@@ -158,13 +180,19 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGABRT, save_input_and_die);
   std::signal(SIGSEGV, save_input_and_die);
+  std::signal(SIGALRM, input_timed_out);
+  const auto run = [&](const Bytes& in) {
+    g_current = &in;
+    arm_input_timer(input_timeout);
+    target->run(in.data(), in.size());
+    arm_input_timer(0.0);
+  };
 
   const auto begin = std::chrono::steady_clock::now();
   std::vector<Bytes> seeds;
   for (const auto& f : files) {
     seeds.push_back(read_file(f));
-    g_current = &seeds.back();
-    target->run(seeds.back().data(), seeds.back().size());
+    run(seeds.back());
   }
   std::mt19937_64 rng(seed);
   long long generated = 0;
@@ -179,8 +207,7 @@ int main(int argc, char** argv) {
     } else {
       input = random_bytes(rng, max_len);
     }
-    g_current = &input;
-    target->run(input.data(), input.size());
+    run(input);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   std::printf("fuzz-replay %s: %zu files + %lld generated inputs in %.1f s (%.0f inputs/s), no property violated\n",

@@ -137,5 +137,36 @@ TEST(AgentSession, GivenAStopFromAnotherThreadThenWaitingEnds) {
   stopper.join();
 }
 
+TEST(AgentSession, GivenAWorldGraceWhenTheWorldStaysAwayThenTheSessionIsLostOnceTheGraceIsOver) {
+  AgentSession s;
+  s.set_world_grace(50ms);
+  s.world_matched();
+  s.view_arrived();
+  const auto t0 = std::chrono::steady_clock::now();
+  s.world_absent();
+  EXPECT_EQ(s.state(), State::Answering);  // not yet: the world may come back
+  EXPECT_EQ(s.wait_until_over(), kExitFailure);
+  EXPECT_EQ(s.state(), State::WorldLost);
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, 50ms);
+}
+
+TEST(AgentSession, GivenAWorldGraceWhenTheWorldComesBackWithinItThenTheSessionGoesOn) {
+  AgentSession s;
+  s.set_world_grace(10s);
+  s.world_matched();
+  s.view_arrived();
+  s.world_absent();
+  std::thread back([&] {
+    std::this_thread::sleep_for(20ms);
+    const auto away = s.world_matched();
+    EXPECT_TRUE(away.has_value());
+    std::this_thread::sleep_for(20ms);
+    s.end_marker_arrived();
+  });
+  EXPECT_EQ(s.wait_until_over(), kExitOk);  // ended by the end marker, not by the grace
+  back.join();
+  EXPECT_FALSE(s.world_matched().has_value());  // it was not away any more
+}
+
 }  // namespace
 }  // namespace shoal::dds

@@ -95,6 +95,28 @@ TEST(WireRoundTrip, GivenAReusedBufferWhenAViewHasFewerEntitiesThenNoStaleEntity
   EXPECT_TRUE(r.threats.empty());
 }
 
+TEST(WireRoundTrip, GivenTheAgentsReusedViewWhenAViewHasFewerEntitiesThenNoStaleEntityRemains) {
+  SensorView big;
+  big.robots.resize(5);
+  big.obstacles.resize(3);
+  big.threats.resize(2);
+  wire::SensorView w;
+  world_app::to_wire(big, w);
+  SensorView reused;
+  agent_app::from_wire_into(through_cdr<wire::SensorViewPubSubType>(w), reused);
+  ASSERT_EQ(reused.robots.size(), 5u);
+  SensorView small;
+  small.robot_id = 4;
+  small.robots = {{7, 1.0, 2.0, Mode::Follow, 3}};
+  world_app::to_wire(small, w);
+  agent_app::from_wire_into(through_cdr<wire::SensorViewPubSubType>(w), reused);
+  EXPECT_EQ(reused.robot_id, 4u);
+  ASSERT_EQ(reused.robots.size(), 1u);
+  EXPECT_EQ(reused.robots[0].id, 7u);
+  EXPECT_TRUE(reused.obstacles.empty());
+  EXPECT_TRUE(reused.threats.empty());
+}
+
 TEST(WireRoundTrip, GivenAnEndMarkerWhenSentThenItCarriesTheReason) {
   wire::SensorView w = world_app::end_view(4, 99, "escaped");
   const wire::SensorView r = through_cdr<wire::SensorViewPubSubType>(w);

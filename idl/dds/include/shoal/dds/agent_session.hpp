@@ -4,6 +4,8 @@
 //
 //   WaitingForWorld --first view--> Answering --end marker--> Ended      (exit 0)
 //         |                             \------world left---> WorldLost  (exit 1)
+//         |                        (with a world grace: only once it stayed away that long;
+//         |                         a world matched again within it keeps the session Answering)
 //         \--start timeout--> StartTimedOut (exit 1)
 //   WaitingForWorld or Answering --refuse()--> Refused (exit 2: the first view
 //                                  says the agent's parameters do not fit the world)
@@ -35,8 +37,15 @@ class AgentSession {
   bool view_arrived();
   /// The end marker arrived: Ended.
   void end_marker_arrived();
-  /// The world matched this agent's sensor reader.
-  void world_matched();
+  /// How long the world may stay away (its writer unmatched, e.g. a cut link
+  /// whose lease ran out) before the session is WorldLost; zero: at once.
+  void set_world_grace(std::chrono::duration<double> grace);
+  /// The world matched this agent's sensor reader. @return how long it had
+  /// been away when it came back within the grace, nothing otherwise
+  std::optional<std::chrono::duration<double>> world_matched();
+  /// The world's writer left while the session runs and a grace is set: the
+  /// session waits for it (wait_until_over ends it once the grace is over).
+  void world_absent();
   /// The world's writer left. @return true when that ends the session (the world had been seen
   /// and the session is not over yet): the caller may first take what is left in its reader (an
   /// end marker may wait there), then call world_lost().
@@ -65,6 +74,8 @@ class AgentSession {
   std::condition_variable changed_;
   State state_ = State::WaitingForWorld;
   bool world_seen_ = false;
+  std::chrono::duration<double> world_grace_{0.0};
+  std::optional<std::chrono::steady_clock::time_point> world_absent_since_;
 };
 
 }  // namespace shoal::dds

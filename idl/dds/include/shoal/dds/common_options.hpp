@@ -20,10 +20,11 @@ struct CommonOptions {
   double udp_loss_percent = 0.0;  ///< --udp-loss (fault tests)
   int participant_id = -1;        ///< --participant-id; -1: Fast DDS picks
   std::string secure_dir;  ///< empty: plain DDS
+  std::string participant_name;  ///< --participant-name; empty: the role name (announced_name.hpp)
   std::string log_level = "info";
 };
 
-/// Adds --domain, --qos, --transport, --udp-loss, --participant-id, --secure, --log-level to
+/// Adds --domain, --qos, --transport, --udp-loss, --participant-id, --participant-name, --secure, --log-level to
 /// `app`, and makes a bad command line print a usage line (usage_on_error).
 void add_common_options(CLI::App& app, CommonOptions& options);
 

@@ -32,6 +32,12 @@ class DiscoveryLog : public eprosima::fastdds::dds::DomainParticipantListener {
   std::optional<Clock::duration> unauthenticated_for(std::string_view name) const;
   /// Whether a present peer named `name` is discovered and authenticated.
   bool authenticated(std::string_view name) const;
+  /// Whether a peer named `name` is present (discovered), authenticated or not.
+  bool present(std::string_view name) const;
+  /// unauthenticated_for over every present peer with a random name
+  /// (is_anonymous_name): with anonymous names the role of a peer that has
+  /// not authenticated cannot be told.
+  std::optional<Clock::duration> anonymous_unauthenticated_for() const;
 
  private:
   struct Peer {
@@ -39,6 +45,11 @@ class DiscoveryLog : public eprosima::fastdds::dds::DomainParticipantListener {
     Clock::time_point discovered;
     bool authenticated = false;
   };
+  /// The longest wait of the present, unauthenticated peers whose name
+  /// `matches`; nullopt when none waits.
+  template <class NameMatches>
+  std::optional<Clock::duration> longest_unauthenticated(NameMatches matches) const;
+
   mutable std::mutex mutex_;
   std::map<std::string, Peer> peers_;  ///< present peers by GUID prefix
 };

@@ -34,7 +34,9 @@ inline constexpr int kMaxDomainId = 232;
 inline constexpr int kMaxParticipantId = 4095;
 
 struct ParticipantOptions {
-  std::string name;  ///< shown by discovery tools: shoal-world, shoal-agent-<id>, ...
+  std::string name;  ///< the role: shoal-world, shoal-agent-<id>, ...; picks the credentials
+  /// What discovery shows (--participant-name); empty: `name`.
+  std::string announced_name;
   int domain_id = 0;
   Transport transport = Transport::Default;
   double udp_loss_percent = 0.0;  ///< fault tests: random loss of UDP datagrams (Transport::Udp only)
@@ -74,10 +76,10 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   const std::string& name() const { return name_; }
   /// With DDS-Security: true once the handshake with the peer named
-  /// `peer_name` has been pending for 5 s. Fast DDS 2.9.1 then never
-  /// completes it; only a new participant (new GUID) gets a new handshake.
-  /// Always false without security or with a custom listener.
-  bool handshake_stalled_with(std::string_view peer_name) const;
+  /// `peer_name` has been pending for `stall` (stall_backoff.hpp). Fast DDS
+  /// 2.9.1 may then never complete it; only a new participant (new GUID) gets
+  /// a new handshake. Always false without security or with a custom listener.
+  bool handshake_stalled_with(std::string_view peer_name, std::chrono::steady_clock::duration stall) const;
   /// With DDS-Security: true when no authenticated peer named `peer_name`
   /// has appeared within `wait` of this participant's creation. Fast DDS
   /// 2.9.1 can also leave a new participant without ever discovering a peer.
@@ -89,6 +91,7 @@ class Participant {
 
   std::string name_;
   bool secure_ = false;
+  bool anonymous_ = false;       ///< it announces a random name (peers' roles are then unknown too)
   bool logs_discovery_ = false;  ///< discovery_ is the listener (not a custom one)
   std::chrono::steady_clock::time_point created_ = std::chrono::steady_clock::now();
   DiscoveryLog discovery_;  ///< before participant_: outlives it
