@@ -85,7 +85,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/qos ${PROJECT_SOURCE_DIR}/deploy/
                   ${PROJECT_SOURCE_DIR}/deploy/params
         DESTINATION ${shoal_share} COMPONENT runtime)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/launch-local.sh DESTINATION ${shoal_share}/deploy COMPONENT runtime)
-install(FILES ${PROJECT_SOURCE_DIR}/deploy/lib/processes.sh DESTINATION ${shoal_share}/deploy/lib COMPONENT runtime)
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/lib/processes.sh ${PROJECT_SOURCE_DIR}/deploy/lib/crash_capture.sh
+        DESTINATION ${shoal_share}/deploy/lib COMPONENT runtime)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/hosts/launch-host.sh ${PROJECT_SOURCE_DIR}/deploy/hosts/make-profile.sh
         DESTINATION ${shoal_share}/deploy/hosts COMPONENT runtime)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/security/make-credentials.sh

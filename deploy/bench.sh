@@ -13,12 +13,16 @@
 #                       needs perf and root; the profiler's own cost is in the steps/s of that run)
 #
 #   binn      shoal-bench-binn: BINN neuron updates/s, 70x70 and 17x17 maps, vs the scalar loop
+#   controller  shoal-bench-controller: controllers' CPU per robot-step at N = 13 (double, float local maps)
 #   sim       shoal-sim robot-steps/s at N = 13, 100, 1000 (and 4096), grid vs brute-force sensing
 #   study     wall time of `shoal-study run` (30 moving cases x 5 methods, --jobs 2)
 #   lockstep  distributed lock-step steps/s, shoal (launch-local.sh) vs the bare Fast DDS
 #             harness (shoal-dds-harness, same sample sizes, QoS file, transports, discovery),
 #             start-up time and PSS per agent process, at each N
 #   realtime  largest N whose real-time run (dt 0.1 s) had no stale command
+#   scaleout  (not run unless named; root) deploy/scaleout.sh: 8 simulated hosts x 64 agents and
+#             two discovery servers (--quick: 4 x 16): start-up, steps/s, PSS per agent, UDP
+#             datagrams per step per host (docs/scaleout.md)
 #
 # Scaled-up scenarios: the moving scenario's threat and a moving obstacle with N robots placed
 # at random (about 20 m^2 per robot, as the paper's 13) in an arena grown to hold them.
@@ -30,10 +34,11 @@ set -uo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/lib/processes.sh"
+source "$here/lib/scaled_scenario.sh"
 usage() { sed -n '2,/^[^#]/{/^#/p}' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die_usage() { echo "bench: $*" >&2; usage >&2; exit 2; }
 
-qos=$SHOAL_SOURCE/deploy/qos/shoal.xml transport=udp quick=0 out="" sections="binn sim study lockstep realtime" ns="" rt_seconds="" rt_ns="" profile=0
+qos=$SHOAL_SOURCE/deploy/qos/shoal.xml transport=udp quick=0 out="" sections="binn controller sim study lockstep realtime" ns="" rt_seconds="" rt_ns="" profile=0
 while (($#)); do
   case $1 in
     -h|--help) usage; exit 0 ;;
@@ -52,12 +57,12 @@ while (($#)); do
   shift
 done
 for s in $sections; do
-  [[ " binn sim study lockstep realtime " == *" $s "* ]] || die_usage "unknown section $s"
+  [[ " binn controller sim study lockstep realtime scaleout " == *" $s "* ]] || die_usage "unknown section $s"
 done
 for n in $ns $rt_ns; do [[ $n =~ ^[1-9][0-9]*$ ]] || die_usage "N must be a positive integer, not '$n'"; done
 [[ -z $rt_seconds || $rt_seconds =~ ^[1-9][0-9]*$ ]] || die_usage "--realtime-seconds must be a positive integer"
 ((profile == 0)) || command -v perf > /dev/null || die_usage "--profile needs perf (Debian linux-perf)"
-for b in shoal-bench-binn shoal-sim shoal-study shoal-world shoal-agent shoal-observer shoal-dds-harness \
+for b in shoal-bench-binn shoal-bench-controller shoal-sim shoal-study shoal-world shoal-agent shoal-observer shoal-dds-harness \
          shoal-bench-sizes; do
   [[ -x $SHOAL_BIN/$b ]] || die_usage "$SHOAL_BIN/$b not found (build with all tools, or give --bin)"
 done
@@ -92,36 +97,6 @@ ge() { python3 -c "import sys; print('true' if float(sys.argv[1]) >= float(sys.a
 le() { python3 -c "import sys; print('true' if float(sys.argv[1]) <= float(sys.argv[2]) else 'false')" "$1" "$2"; }
 calc() { python3 -c "import sys; print(eval(sys.argv[1]))" "$1"; }
 
-# scaled_scenario N T_MAX FILE: the moving scenario scaled to N robots.
-scaled_scenario() {
-  local n=$1 t_max=$2 file=$3
-  python3 - "$n" "$t_max" > "$file" <<'EOF'
-import math, sys
-n, t_max = int(sys.argv[1]), float(sys.argv[2])
-side = math.sqrt(20.0 * n)                       # about 20 m^2 per robot, as the paper's 13
-w = max(70.0, math.ceil(18 + side + 40))
-print(f"""# deploy/bench.sh: the moving scenario scaled to {n} robots
-name: scaled-{n}
-seed: 1
-arena: {{width: {w:g}, height: {w:g}}}
-dt: 0.1
-t_max: {t_max:g}
-end_after_escape: 10
-safe_distance: 20
-sensing_range: 8
-robot_radius: 0.2
-max_speed: 1.4
-threats:
-  - {{position: [15, 15], appear_at: 0}}
-robots:
-  random: {{count: {n}, region: {{min: [18, 18], max: [{18 + side:.1f}, {18 + side:.1f}]}}, min_spacing: 1.5}}
-obstacles:
-  - box: {{min: [{w * 0.75:.1f}, {18 + side * 0.8:.1f}], max: [{w * 0.75 + 3:.1f}, {18 + side * 0.8 + 3:.1f}]}}
-    velocity: [-0.5, 0]
-""")
-EOF
-}
-
 # Mean PSS [kB] of the live processes among PIDS whose command line matches PATTERN. One awk
 # process per call and bash builtins otherwise: at N = 256 a fork per PID every 2 s (tr, grep,
 # awk) took about 15 % of the machine during the lock-step runs (bench.sh --profile showed it).
@@ -144,15 +119,19 @@ bench_binn() {
   shoal_log "binn: shoal-bench-binn (min time $binn_min_time s per case)"
   "$SHOAL_BIN/shoal-bench-binn" --benchmark_format=json --benchmark_min_time="$binn_min_time" \
     > "$out/binn.json" 2> "$out/binn.log" || { fail "shoal-bench-binn failed (see $out/binn.log)"; return; }
-  local size k s r
+  local size k s r q
   for size in 70 17; do
-    k=$(jq -r ".benchmarks[] | select(.name == \"BM_Kernel/$size\") | .items_per_second" "$out/binn.json")
-    s=$(jq -r ".benchmarks[] | select(.name == \"BM_ScalarReference/$size\") | .items_per_second" "$out/binn.json")
-    [[ -n $k && -n $s ]] || { fail "binn: no result for $size x $size"; continue; }
+    # moving inputs: every cell computed, the kernel's own rate; settled: cells that cannot change are skipped
+    k=$(jq -r ".benchmarks[] | select(.name == \"BM_KernelMoving/$size\") | .items_per_second" "$out/binn.json")
+    s=$(jq -r ".benchmarks[] | select(.name == \"BM_ScalarMoving/$size\") | .items_per_second" "$out/binn.json")
+    q=$(jq -r ".benchmarks[] | select(.name == \"BM_Kernel/$size\") | .items_per_second" "$out/binn.json")
+    [[ -n $k && -n $s && -n $q ]] || { fail "binn: no result for $size x $size"; continue; }
     r=$(calc "$k / $s")
-    row binn "binn_${size}_updates_per_s" "$k" "updates/s" ">= 1e9" "$(ge "$k" 1e9)" "${size}x${size} map, double, one core"
-    row binn "binn_${size}_scalar_updates_per_s" "$s" "updates/s" "" null "scalar reference loop"
+    row binn "binn_${size}_updates_per_s" "$k" "updates/s" ">= 1e9" "$(ge "$k" 1e9)" "${size}x${size} map, double, one core, inputs moving every control step"
+    row binn "binn_${size}_scalar_updates_per_s" "$s" "updates/s" "" null "scalar reference loop, same inputs"
     row binn "binn_${size}_vs_scalar" "$r" "x" ">= 5" "$(ge "$r" 5)" "same binary, bit-identical results"
+    row binn "binn_${size}_settled_updates_per_s" "$q" "updates/s" "" null \
+      "settled map, inputs held: cells per second, unchanged cells skipped (maps over 1024 cells)"
   done
   # The kernel divides once per neuron: division alone bounds its rate and its gain over scalar.
   k=$(jq -r '.benchmarks[] | select(.name == "BM_DivisionVector/70") | .items_per_second' "$out/binn.json")
@@ -161,6 +140,21 @@ bench_binn() {
   row binn binn_division_vector_per_s "$k" "divisions/s" "" null "division alone, kernel's vector width: the kernel's ceiling"
   row binn binn_division_scalar_per_s "$s" "divisions/s" "" null "division alone, scalar"
   row binn binn_division_vector_vs_scalar "$(calc "$k / $s")" "x" "" null "what vectors gain on the division"
+}
+
+# --- controllers alone ------------------------------------------------------------------
+bench_controller() {
+  local file=$out/scenarios/scaled-13-controller.yaml set json key
+  mkdir -p "$out/scenarios"
+  scaled_scenario 13 "$( ((quick)) && echo 10 || echo 50)" "$file"
+  for set in "" binn.float_local_maps=true; do
+    shoal_log "controller: shoal-bench-controller, scaled-13${set:+, $set}"
+    json=$("$SHOAL_BIN/shoal-bench-controller" --scenario "$file" --repeat 3 ${set:+--set "$set"} 2> "$out/controller.log") \
+      || { fail "shoal-bench-controller failed (see $out/controller.log)"; continue; }
+    key=controller_13_ns_per_robot_step${set:+_float}
+    row controller "$key" "$(jq .ns_per_robot_step <<< "$json")" "ns" "" null \
+      "thread CPU per robot-step, replayed views${set:+, $set}; digest $(jq -r .digest <<< "$json")"
+  done
 }
 
 # --- in-process runner -------------------------------------------------------------------
@@ -427,9 +421,8 @@ bench_realtime() {
   for n in $rt_ns; do
     scenario=$out/scenarios/scaled-$n-realtime.yaml
     mkdir -p "$out/scenarios"
-    scaled_scenario "$n" "$rt_seconds" "$scenario"
     # No early end: the run lasts rt_seconds of simulated (= wall) time.
-    sed -i 's/^end_after_escape: .*/end_after_escape: 100000/' "$scenario"
+    scaled_scenario "$n" "$rt_seconds" "$scenario" --end-after-escape 100000
     dir=$out/realtime/shoal-$n
     shoal_log "realtime: N=$n for $rt_seconds s"
     "$here/launch-local.sh" "$scenario" --realtime --out "$dir" --domain "$domain" --log-level warn \
@@ -456,6 +449,28 @@ bench_realtime() {
   else
     fail "realtime: no N without stale commands among $rt_ns"
   fi
+}
+
+# --- scaled out on simulated hosts ---------------------------------------------------------
+bench_scaleout() {
+  local hosts=8 per_host=64 dir=$out/scaleout r n
+  ((quick)) && hosts=4 per_host=16
+  n=$((hosts * per_host))
+  ((EUID == 0)) || { fail "scaleout needs root (network namespaces)"; return; }
+  shoal_log "scaleout: $hosts simulated hosts x $per_host agents, two discovery servers"
+  "$here/scaleout.sh" --hosts "$hosts" --agents-per-host "$per_host" --steps 50 --servers 2 --bin "$SHOAL_BIN" \
+    --out "$dir" > "$dir.log" 2>&1 || { fail "scaleout failed (see $dir.log)"; return; }
+  r=$dir/scaleout.json
+  local note="$hosts network namespaces x $per_host agents + world/observer/server 0 + server 1, UDPv4, multicast off"
+  row scaleout "scaleout_${n}_startup_s" "$(jq .startup_s "$r")" "s" "" null "first launch -> stepping; $note"
+  row scaleout "scaleout_${n}_steps_per_s" "$(jq .steps_per_s "$r")" "steps/s" "" null "$(jq .steps "$r") steps"
+  row scaleout "scaleout_${n}_pss_per_agent_mb" "$(jq .pss.agent.per_process_mb "$r")" "MB" "" null \
+    "$(jq .pss.agent.count "$r") agents sampled"
+  row scaleout "scaleout_${n}_agent_host_datagrams_per_step" \
+    "$(jq '[.hosts[] | select(.agents > 0) | .udp_in_per_step + .udp_out_per_step] | add / length' "$r")" \
+    "datagrams/step" "" null "UDP in + out, mean over the agent hosts ($per_host agents each)"
+  row scaleout "scaleout_${n}_world_host_datagrams_per_step" "$(jq '.hosts.h0 | .udp_in_per_step + .udp_out_per_step' "$r")" \
+    "datagrams/step" "" null "UDP in + out of the world, observer and server 0"
 }
 
 began=$SECONDS

@@ -19,6 +19,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   fastdds-tools
   openssl iproute2 python3 bc librsvg2-bin linux-perf
+  gdb  # backtraces of crashed or hung processes (deploy/lib/crash_capture.sh)
   clang libclang-rt-14-dev
   chromium
   nodejs

@@ -4,10 +4,11 @@
 # the run directory. Ctrl-C ends the run cleanly; no process is left behind.
 #
 #   deploy/launch-local.sh SCENARIO [--out DIR] [--method M] [--params F]
-#       [--realtime [--rate X]] [--domain D] [--debug] [--record-views]
+#       [--realtime [--rate X]] [--domain D] [--debug] [--record-views] [--mcap]
 #       [--qos FILE] [--transport T] [--secure DIR] [--start-timeout S] [--step-timeout S]
 #       [--omit-agent ID]... [--bin DIR] [--log-level L]
-#       [--discovery-server | --no-discovery-server] [--wave N] [--wave-pause S]
+#       [--discovery-server | --no-discovery-server] [--wave N] [--wave-pause S] [--users]
+#       [--restart-crashed K]
 #
 # Above 48 agents (or with --discovery-server) it starts a Fast DDS Discovery
 # Server (fast-discovery-server, what `fastdds discovery` runs) on 127.0.0.1,
@@ -18,6 +19,29 @@
 # --wave (default 32, 4 with --secure) with --wave-pause seconds (default 1) between waves.
 # --secure without --start-timeout: the world waits 30 s + 3 s per robot.
 # --transport udp: measured faster than Fast DDS's default SHM + UDP (bench.sh).
+# --mcap: the observer also writes run.mcap into the run directory (docs/ros2.md).
+#
+# --secure: the world re-reads the CRL while the run goes on. The launcher copies
+# DIR/identity_ca.crl.pem into every process's bundle within 0.5 s of a change
+# (make-credentials.sh --revoke), and the world then refuses the revoked robot's
+# commands for good (world.json "revocations"; docs/security-hardening.md).
+#
+# --users (root only): every process runs as its own system user (shoal-world,
+# shoal-observer, shoal-agent-<id>; made with useradd when missing), owning its
+# credentials bundle (0700) alone, so one compromised agent cannot read another's
+# key. It implies --transport udp unless --transport is given: Fast DDS's shared
+# memory segments are made 0644 by their owner, so processes of different users
+# cannot hand each other samples through them.
+#
+# A process that dies of SIGSEGV, SIGABRT (or another core-dumping signal)
+# leaves logs/<name>.backtrace.txt (gdb on its core: every process runs with
+# cores enabled in logs/cores/<name>/, removed unless SHOAL_KEEP_CORES=1); one
+# that must be killed because it does not end leaves logs/<name>.hang.txt.
+#
+# --restart-crashed K: an agent that crashes (a core-dumping signal) while the
+# world runs is started again 5 s later (the dead participant's lease), up to
+# K times per agent (default 0: a crash fails the run). Its new participant claims the robot back (a rejoin in
+# world.json); the crash stays in the log and its backtrace is kept.
 #
 # It ends by printing the run's summary on stdout (success, escape time,
 # energy, collisions, lost members, ...: the lines shoal-sim prints).
@@ -28,13 +52,16 @@ set -uo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/lib/processes.sh"
+source "$here/lib/crash_capture.sh"
 
 usage() { sed -n '2,/^[^#]/{/^#/p}' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die_usage() { echo "launch-local: $*" >&2; usage >&2; exit 2; }
 
-scenario="" out="" method="shoal" params="" realtime=0 rate="" domain="" debug=0 record_views=0
+scenario="" out="" method="shoal" params="" realtime=0 rate="" domain="" debug=0 record_views=0 mcap=0
 qos="" transport="" secure="" start_timeout="" step_timeout="" log_level="info" omit=()
-discovery_server=auto wave="" wave_pause=1
+discovery_server=auto wave="" wave_pause=1 users=0 restart_crashed=0
+readonly restart_delay=5  # s: the participant lease (4 s) and a margin
+readonly run_group=shoal-run  # --users: the group of the world and the observer, who write the run directory
 while (($#)); do
   case $1 in
     -h|--help) usage; exit 0 ;;
@@ -46,6 +73,7 @@ while (($#)); do
     --domain) domain=${2:?--domain needs an id}; shift ;;
     --debug) debug=1 ;;
     --record-views) record_views=1 ;;
+    --mcap) mcap=1 ;;
     --qos) qos=${2:?--qos needs a file}; shift ;;
     --transport) transport=${2:?--transport needs a name}; shift ;;
     --secure) secure=${2:?--secure needs a credentials directory}; shift ;;
@@ -58,6 +86,8 @@ while (($#)); do
     --no-discovery-server) discovery_server=0 ;;
     --wave) wave=${2:?--wave needs a number}; shift ;;
     --wave-pause) wave_pause=${2:?--wave-pause needs seconds}; shift ;;
+    --users) users=1 ;;
+    --restart-crashed) restart_crashed=${2:?--restart-crashed needs a count}; shift ;;
     -*) die_usage "unknown option $1" ;;
     *) [[ -z $scenario ]] || die_usage "more than one scenario given"; scenario=$1 ;;
   esac
@@ -70,10 +100,24 @@ done
 [[ -z $secure || -d $secure ]] || die_usage "credentials directory $secure does not exist"
 [[ -z $wave || $wave =~ ^[1-9][0-9]*$ ]] || die_usage "--wave must be a positive integer"
 [[ $wave_pause =~ ^[0-9]+([.][0-9]+)?$ ]] || die_usage "--wave-pause must be a number of seconds"
+[[ $restart_crashed =~ ^[0-9]+$ ]] || die_usage "--restart-crashed must be a count"
 for b in shoal-world shoal-agent shoal-observer; do
   [[ -x $SHOAL_BIN/$b ]] || die_usage "$SHOAL_BIN/$b not found (build first, or give --bin)"
 done
+if ((users)); then
+  ((EUID == 0)) || die_usage "--users needs root: it makes system users and starts each process as its own"
+  for b in setpriv useradd groupadd; do
+    command -v "$b" > /dev/null || die_usage "--users needs $b (util-linux, passwd)"
+  done
+  [[ -n $transport ]] || transport=udp
+fi
 
+# Absolute: every process runs in a core directory of its own (crash_capture.sh).
+scenario=$(realpath "$scenario") SHOAL_BIN=$(realpath "$SHOAL_BIN")
+[[ -n $params ]] && params=$(realpath "$params")
+[[ -n $qos ]] && qos=$(realpath -m "$qos")
+[[ -n $secure ]] && secure=$(realpath "$secure")
+[[ -n $out ]] && out=$(realpath -m "$out")
 ids=$("$SHOAL_BIN/shoal-world" --scenario "$scenario" --list-robots --log-level error) \
   || die_usage "the world refused the scenario $scenario"
 [[ -n $ids ]] || die_usage "scenario $scenario has no robots"
@@ -97,6 +141,28 @@ params_args=()
 effective_params=$("$SHOAL_BIN/shoal-agent" "${params_args[@]}" --print-params-canonical --log-level error) \
   || die_usage "the agents refused the parameters ${params:-(defaults)}"
 
+# --users: as_user NAME [GROUP] makes the system user when missing and sets
+# run_as to the prefix that starts a program as it (setpriv execs: the pid
+# the launcher tracks is the program's own).
+run_as=()
+as_user() {
+  run_as=()
+  ((users)) || return 0
+  local user=$1 group=${2:-}
+  if ! getent passwd "$user" > /dev/null; then
+    if [[ -n $group ]]; then
+      useradd --system --no-create-home --home-dir / --shell /usr/sbin/nologin --gid "$group" "$user" || exit 1
+    else
+      useradd --system --no-create-home --home-dir / --shell /usr/sbin/nologin --user-group "$user" || exit 1
+    fi
+    shoal_log "made system user $user"
+  fi
+  run_as=(setpriv --reuid="$user" --regid="$(id -g "$user")" --init-groups --inh-caps=-all --)
+}
+user_of() {  # PROCESS-NAME: the OS user it runs as with --users (empty without)
+  ((users)) || return 0
+  echo "shoal-$1"
+}
 if [[ -z $domain ]]; then
   shoal_alloc_domain domain || exit 1
 fi
@@ -105,6 +171,14 @@ if [[ -z $out ]]; then
   out="$SHOAL_RUNS/$name-$(date +%Y%m%d-%H%M%S)-$$"
 fi
 mkdir -p "$out/logs" || exit 1
+if ((users)); then
+  getent group "$run_group" > /dev/null || groupadd --system "$run_group" || exit 1
+  # The world and the observer write here; the logs stay the launcher's.
+  chgrp "$run_group" "$out" && chmod 2775 "$out" || exit 1
+  as_user shoal-world "$run_group"
+  "${run_as[@]}" test -w "$out" -a -x "$SHOAL_BIN/shoal-world" -a -r "$scenario" ||
+    die_usage "--users: shoal-world cannot write $out, run $SHOAL_BIN/shoal-world or read $scenario (their parent directories need o+x)"
+fi
 : > "$out/logs/pids"
 echo "launch $(date +%s.%N)" > "$out/logs/times"  # deploy/bench.sh: start-up time
 
@@ -150,23 +224,50 @@ agent_common=(--domain "$domain" --log-level "$log_level")
 # key, certificate and permissions (bundle-for-host.sh), never the CA keys or
 # another process's key.
 creds_root=""
-secure_for() {  # IDENTITY: sets secure_args
+secure_for() {  # IDENTITY [OS_USER]: sets secure_args
   secure_args=()
   [[ -n $secure ]] || return 0
-  "$here/security/bundle-for-host.sh" "$secure" "$creds_root/$1" "$1" > /dev/null || exit 2
+  local peers=()
+  # The world gets the agents' certificates (public) to map a revoked serial to its robot.
+  [[ $1 == world ]] && peers=(--peer-certificates)
+  "$here/security/bundle-for-host.sh" "${peers[@]}" "$secure" "$creds_root/$1" "$1" > /dev/null || exit 2
+  if [[ -n ${2:-} ]]; then
+    chown -R "$2:" "$creds_root/$1" || exit 1
+    chmod 700 "$creds_root/$1"
+  fi
   secure_args=(--secure "$creds_root/$1")
 }
 printf '%s\n' "$effective_params" > "$out/params.yaml"
 
 declare -A name_of=()  # pid -> process name
 declare -A rc_of=()    # process name -> exit code
+declare -A prog_of=()  # process name -> program path (for gdb)
+declare -A cmd_of=()   # process name -> its command line, quoted (to restart it)
+declare -A restarts_of=()
 start_proc() {  # NAME LOGFILE CMD...
-  local name=$1 log=$2
+  local name=$1 log=$2 a
   shift 2
-  "$@" > "$log" 2>&1 &
+  cmd_of[$name]=$(printf '%q ' "$log" "$@")
+  local cores=$out/logs/cores/$name
+  mkdir -p "$cores"
+  ((users)) && chown "shoal-$name" "$cores"
+  for a in "$@"; do [[ $a == */shoal-* ]] && { prog_of[$name]=$a; break; }; done
+  # start_delay (restarts): the subshell sleeps, then execs: the pid is the program's all along.
+  (((${start_delay:-0} > 0)) && sleep "$start_delay"; shoal_exec_with_cores "$cores" "$@") >> "$log" 2>&1 &
   name_of[$!]=$name
   shoal_track $!
   echo "$! $name" >> "$out/logs/pids"  # lets a test clean up even if this script is killed
+}
+# Before SIGKILL: where each process that would not end is stuck.
+backtrace_hung() {
+  local pid
+  for pid in "${!name_of[@]}"; do
+    if shoal_backtrace_live "$pid" "$out/logs/${name_of[$pid]}.hang.txt"; then
+      shoal_log "${name_of[$pid]} would not end: its threads' backtraces in $out/logs/${name_of[$pid]}.hang.txt"
+      # The main thread comes last in gdb's list: where it waits, for a log kept after the run is gone.
+      tail -n 40 "$out/logs/${name_of[$pid]}.hang.txt" | sed "s/^/  [${name_of[$pid]} hang] /" >&2
+    fi
+  done
 }
 
 interrupted=0
@@ -180,11 +281,23 @@ arm() {  # SECONDS STEP
   next_step=$2
 }
 signal_all() { local pid; for pid in "${!name_of[@]}"; do kill "-$1" "$pid" 2>/dev/null; done; }
+observer_extended=0
+only_observer_left() { ((${#name_of[@]} == 1)) && [[ ${name_of[*]} == observer ]]; }
 escalate() {
+  # An observer that has written summary.json is drawing the pictures of a
+  # long run, not stuck: it gets up to 300 s more, once, so no file it was
+  # asked to write is lost.
+  if [[ $next_step == term ]] && ((!interrupted && !observer_extended)) && only_observer_left \
+    && [[ -f $out/summary.json ]]; then
+    observer_extended=1
+    shoal_log "observer still writing the run's files: waiting up to 300 s more"
+    arm 300 term
+    return
+  fi
   case $next_step in
     int) shoal_log "still running: ${name_of[*]}: SIGINT"; signal_all INT; arm 10 term ;;
     term) shoal_log "still running: ${name_of[*]}: SIGTERM"; signal_all TERM; arm 5 kill ;;
-    kill) shoal_log "still running: ${name_of[*]}: SIGKILL"; signal_all KILL; timer_pid="" ;;
+    kill) backtrace_hung; shoal_log "still running: ${name_of[*]}: SIGKILL"; signal_all KILL; timer_pid="" ;;
   esac
 }
 # Ctrl-C: the world ends the run and sends its end markers, so the others
@@ -215,16 +328,40 @@ launch_on_exit() {
   exit $rc
 }
 trap launch_on_exit EXIT
+crl_forwarder=""
 if [[ -n $secure ]]; then
   creds_root=$(mktemp -d "${TMPDIR:-/tmp}/shoal-credentials.XXXXXX") || exit 1
+  # --users: the others may pass through, not list; each bundle is its owner's alone.
+  ((users)) && chmod 711 "$creds_root"
+  shoal_log "credentials bundles in $creds_root"
 fi
+# Revocation while running: a changed DIR/identity_ca.crl.pem reaches every
+# bundle within 0.5 s (copied, then renamed: a reader never sees half a file).
+forward_crl() {
+  local src=$secure/identity_ca.crl.pem stamp=$creds_root/.crl-forwarded b
+  touch "$stamp"
+  while sleep 0.5; do
+    # Builtin test only while nothing changed: a loaded machine forks slowly.
+    [[ -f $src && $src -nt $stamp ]] || continue
+    touch "$stamp"
+    for b in "$creds_root/world" "$creds_root"/*/; do
+      b=${b%/}
+      [[ -d $b ]] || continue
+      cmp -s "$src" "$b/identity_ca.crl.pem" && continue
+      install -m 644 -o "$(stat -c %u "$b")" "$src" "$b/.crl.new" && mv -f "$b/.crl.new" "$b/identity_ca.crl.pem"
+    done
+  done
+}
 
 shoal_log "run directory $out, DDS domain $domain, $(wc -w <<< "$ids") robots"
 shoal_log "programs in $SHOAL_BIN"
 next_participant
-secure_for observer
-start_proc observer "$out/logs/observer.log" "$SHOAL_BIN/shoal-observer" --out "$out" "${agent_common[@]}" \
-  "${secure_args[@]}" "${pid_args[@]}"
+as_user shoal-observer "$run_group"
+secure_for observer "$(user_of observer)"
+observer_args=()
+if ((mcap)); then observer_args+=(--mcap); fi
+start_proc observer "$out/logs/observer.log" "${run_as[@]}" "$SHOAL_BIN/shoal-observer" --out "$out" "${agent_common[@]}" \
+  "${secure_args[@]}" "${pid_args[@]}" "${observer_args[@]}"
 next_participant
 world_pid_args=("${pid_args[@]}")
 started_agents=0
@@ -239,16 +376,20 @@ for id in $ids; do
   next_participant
   extra=()
   ((debug)) && extra+=(--debug)
+  as_user "shoal-agent-$id"
   if ((record_views)); then
     mkdir -p "$out/views"
     extra+=(--record-views "$out/views/agent-$id.csv")
+    # --users: the file is made here and given to the agent, which cannot write the run directory.
+    ((users)) && { : > "$out/views/agent-$id.csv"; chown "shoal-agent-$id:" "$out/views/agent-$id.csv"; }
   fi
-  secure_for "agent_$id"
+  secure_for "agent_$id" "$(user_of "agent-$id")"
   start_proc "agent-$id" "$out/logs/agent-$id.log" \
-    "$SHOAL_BIN/shoal-agent" --id "$id" --method "$method" "${params_args[@]}" "${extra[@]}" "${agent_common[@]}" \
+    "${run_as[@]}" "$SHOAL_BIN/shoal-agent" --id "$id" --method "$method" "${params_args[@]}" "${extra[@]}" "${agent_common[@]}" \
     "${secure_args[@]}" "${pid_args[@]}"
 done
-secure_for world
+as_user shoal-world "$run_group"
+secure_for world "$(user_of world)"
 world_args=(--scenario "$scenario" --out "$out" "${agent_common[@]}" "${secure_args[@]}" "${world_pid_args[@]}")
 if ((realtime)); then
   world_args+=(--realtime)
@@ -257,13 +398,64 @@ fi
 [[ -n $start_timeout ]] && world_args+=(--start-timeout "$start_timeout")
 [[ -n $step_timeout ]] && world_args+=(--step-timeout "$step_timeout")
 echo "world $(date +%s.%N)" >> "$out/logs/times"
-start_proc world "$out/logs/world.log" "$SHOAL_BIN/shoal-world" "${world_args[@]}"
+start_proc world "$out/logs/world.log" "${run_as[@]}" "$SHOAL_BIN/shoal-world" "${world_args[@]}"
 world_pid=$!
+if [[ -n $secure ]]; then
+  forward_crl &
+  crl_forwarder=$!
+  shoal_track "$crl_forwarder"
+fi
 began=$SECONDS
 
 # Reap children as they end. Once the world is done the others have 30 s to
 # follow it, then the escalation ladder starts.
+process_ended() {  # PID RC
+  local pid=$1 rc=$2 name=${name_of[$1]}
+  unset "name_of[$pid]"
+  rc_of[$name]=$rc
+  ((rc == 0)) || shoal_log "$name exited with $rc (log: $out/logs/$name.log)"
+  if shoal_crash_signal "$rc" && [[ -n ${prog_of[$name]:-} ]]; then
+    if shoal_backtrace_from_core "${prog_of[$name]}" "$out/logs/cores/$name" "$out/logs/$name.backtrace.txt"; then
+      shoal_log "$name crashed (signal $((rc - 128))): backtrace in $out/logs/$name.backtrace.txt"
+    else
+      shoal_log "$name crashed (signal $((rc - 128))): no backtrace: $(head -n 1 "$out/logs/$name.backtrace.txt")"
+    fi
+  fi
+  [[ $pid == "$world_pid" && -z $timer_pid ]] && ((${#name_of[@]})) && arm 30 term
+  if [[ $name == agent-* ]] && shoal_crash_signal "$rc" && ((${restarts_of[$name]:-0} < restart_crashed)) &&
+    ((!interrupted)) && [[ -n ${name_of[$world_pid]:-} ]]; then
+    restarts_of[$name]=$((${restarts_of[$name]:-0} + 1))
+    [[ -f $out/logs/$name.backtrace.txt ]] && mv "$out/logs/$name.backtrace.txt" "$out/logs/$name.backtrace-${restarts_of[$name]}.txt"
+    # After the dead participant's lease (4 s, deploy/qos/shoal.xml): a process
+    # started while Fast DDS still holds it (same participant id and ports) can
+    # stay matched and never receive (faults/agent_restart.sh).
+    shoal_log "restarting $name in $restart_delay s (restart ${restarts_of[$name]} of at most $restart_crashed)"
+    echo "--- restarted by launch-local.sh after exit $rc" >> "$out/logs/$name.log"
+    local -a cmd
+    eval "cmd=(${cmd_of[$name]})"
+    start_delay=$restart_delay start_proc "$name" "${cmd[@]}"
+  fi
+  return 0
+}
+# Children that ended while a foreground command ran (gdb, above) are cleaned
+# out of bash's job table and never reported by `wait -n`; `wait PID` still
+# returns their status.
+sweep_ended() {
+  local pid rc
+  for pid in "${!name_of[@]}"; do
+    kill -0 "$pid" 2> /dev/null && continue
+    rc=0
+    wait "$pid" 2> /dev/null || rc=$?
+    process_ended "$pid" "$rc"
+  done
+  if [[ -n $timer_pid ]] && ! kill -0 "$timer_pid" 2> /dev/null; then
+    timer_pid=""
+    escalate
+  fi
+}
 while ((${#name_of[@]})); do
+  sweep_ended
+  ((${#name_of[@]})) || break
   done_pid=""
   wait -n -p done_pid
   rc=$?
@@ -274,14 +466,12 @@ while ((${#name_of[@]})); do
     continue
   fi
   [[ -n ${name_of[$done_pid]:-} ]] || continue
-  name=${name_of[$done_pid]}
-  unset "name_of[$done_pid]"
-  rc_of[$name]=$rc
-  ((rc == 0)) || shoal_log "$name exited with $rc (log: $out/logs/$name.log)"
-  [[ $done_pid == "$world_pid" && -z $timer_pid ]] && ((${#name_of[@]})) && arm 30 term
+  process_ended "$done_pid" "$rc"
 done
 [[ -n $timer_pid ]] && { kill "$timer_pid" 2>/dev/null; wait "$timer_pid" 2>/dev/null; }
+[[ -n $crl_forwarder ]] && { kill "$crl_forwarder" 2>/dev/null; wait "$crl_forwarder" 2>/dev/null; }
 [[ -n $ds_pid ]] && shoal_stop_pids 5 "$ds_pid"
+rmdir "$out"/logs/cores/* "$out/logs/cores" 2> /dev/null  # kept only where a core is
 trap - INT TERM
 
 failed=()

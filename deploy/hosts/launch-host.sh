@@ -7,19 +7,35 @@
 #   deploy/hosts/launch-host.sh --roles ROLES [--scenario F] [--agents IDS] [--out DIR]
 #       [--domain D] [--qos FILE] [--secure DIR] [--server-address IP[:PORT]]
 #       [--method M] [--params F] [--realtime [--rate X]] [--start-timeout S]
-#       [--step-timeout S] [--transport T] [--bin DIR] [--log-level L]
+#       [--step-timeout S] [--transport T] [--mcap] [--bin DIR] [--log-level L] [--server-id I]
+#       [--participant-ids FIRST] [--wave N [--wave-pause S]] [--world-grace S] [--anonymous-names]
 #   deploy/hosts/launch-host.sh --manifest F --host NAME [--out DIR] [--scenario F] [--method M]
 #       [--params F] [--realtime [--rate X]] [--start-timeout S] [--step-timeout S] [--bin DIR]
-#       [--log-level L]
+#       [--log-level L] [--participant-ids FIRST] [--wave N [--wave-pause S]] [--world-grace S]
+#       [--anonymous-names] [--mcap]
 #
 #   ROLES    comma list of world, observer, agents, server
 #   IDS      agent ids run here: 1-7 | 1,3,5 | 8-13,20 | all (all robots of --scenario)
 #   --qos    the profile from deploy/hosts/make-profile.sh; the same file on every host
 #   --secure credentials directory holding this host's identities (deploy/security/)
 #   --server-address  server role: where fast-discovery-server listens (default port 11811)
+#   --world-grace  seconds the observer and agents wait for a world they heard and then cannot
+#               hear (a cut link outlasting the 4 s DDS lease), counted from the lease running out,
+#               before giving up (exit 1; the record ends world_lost); default: they give up at
+#               once. Not for a world never heard (agents give up on --start-timeout)
+#   --anonymous-names  every process announces a random participant name (--participant-name
+#               anonymous), not its role (docs/security-hardening.md: what this hides and not)
+#   --server-id I     server role: the server's id (`fast-discovery-server -i I`, default 0); a
+#                     second, redundant server is id 1 (make-profile.sh --server A,B)
+#   --participant-ids FIRST  explicit Fast DDS participant ids on this host, from FIRST: observer,
+#               world, then the agents in order. Needed beyond about 100 participants on a host:
+#               automatic ids probe at most 100 ports past the first (docs/scaleout.md)
+#   --wave N    start agents N at a time, --wave-pause S seconds (default 1) apart (default: all)
+#   --start-timeout S  how long the world waits for every agent, and an agent for its first view
 #   --manifest  swarm manifest (docs/install.md): it gives this host's roles, agents, domain,
 #               security bundle, and the discovery profile (written to OUT/qos-manifest.xml);
 #               shoal-manifest checks it first (file:line: field: reason, exit 2)
+#   --mcap   observer role: also write run.mcap into the run directory (docs/ros2.md)
 #
 # The host with the observer ends by printing the run's summary on stdout (as launch-local.sh).
 # Exit code: 0 when every process exited 0, 130 when interrupted, 2 on bad arguments, 1 otherwise.
@@ -33,7 +49,8 @@ die_usage() { echo "launch-host: $*" >&2; exit 2; }
 
 roles="" scenario="" agent_spec="" out="" domain="" qos="" secure="" server_address="" method="shoal"
 params="" realtime=0 rate="" start_timeout="" step_timeout="" transport="" log_level="info"
-manifest="" host_name=""
+manifest="" host_name="" mcap=0 world_grace="" anonymous_names=0
+server_id=0 first_participant_id="" wave="" wave_pause=1
 while (($#)); do
   case $1 in
     -h|--help) usage; exit 0 ;;
@@ -54,8 +71,15 @@ while (($#)); do
     --transport) transport=${2:?}; shift ;;
     --bin) SHOAL_BIN=${2:?}; shift ;;
     --log-level) log_level=${2:?}; shift ;;
+    --mcap) mcap=1 ;;
     --manifest) manifest=${2:?--manifest needs a file}; shift ;;
+    --world-grace) world_grace=${2:?--world-grace needs seconds}; shift ;;
+    --anonymous-names) anonymous_names=1 ;;
     --host) host_name=${2:?--host needs a name}; shift ;;
+    --server-id) server_id=${2:?--server-id needs a number}; shift ;;
+    --participant-ids) first_participant_id=${2:?--participant-ids needs the first id}; shift ;;
+    --wave) wave=${2:?--wave needs a number}; shift ;;
+    --wave-pause) wave_pause=${2:?--wave-pause needs seconds}; shift ;;
     *) die_usage "unknown argument $1 (see --help)" ;;
   esac
   shift
@@ -96,6 +120,12 @@ fi
 [[ -z $secure || -d $secure ]] || die_usage "credentials directory $secure does not exist"
 [[ -z $params || -f $params ]] || die_usage "params file $params does not exist"
 [[ -z $rate || $realtime == 1 ]] || die_usage "--rate needs --realtime"
+[[ $server_id =~ ^[0-9]+$ ]] && ((server_id < 256)) || die_usage "--server-id must be 0..255"
+[[ -z $first_participant_id || $first_participant_id =~ ^[0-9]+$ ]] || die_usage "--participant-ids must be a number"
+[[ -z $wave || $wave =~ ^[1-9][0-9]*$ ]] || die_usage "--wave must be a positive integer"
+[[ $wave_pause =~ ^[0-9]+([.][0-9]+)?$ ]] || die_usage "--wave-pause must be a number of seconds"
+# Checked here, not only by the programs: they would exit 2 one by one, after the others started.
+[[ -z $world_grace || $world_grace =~ ^[0-9]+([.][0-9]+)?$ ]] || die_usage "--world-grace must be a number of seconds"
 if [[ -n ${want[world]:-} || $agent_spec == all ]]; then
   [[ -n $scenario && -f $scenario ]] || die_usage "the world and --agents all need --scenario FILE"
 fi
@@ -144,6 +174,9 @@ common=(--domain "$domain" --log-level "$log_level")
 [[ -n $qos ]] && common+=(--qos "$qos")
 [[ -n $transport ]] && common+=(--transport "$transport")
 [[ -n $secure ]] && common+=(--secure "$secure")
+((anonymous_names)) && common+=(--participant-name anonymous)
+grace=()
+[[ -n $world_grace ]] && grace=(--world-grace "$world_grace")
 
 declare -A name_of=()  # pid -> process name
 declare -A rc_of=()    # process name -> exit code
@@ -170,20 +203,73 @@ trap shoal_on_exit EXIT
 if [[ -n ${want[server]:-} ]]; then
   ip=${server_address%%:*} port=11811
   [[ $server_address == *:* ]] && port=${server_address##*:}
-  start_proc discovery-server fast-discovery-server -i 0 -l "$ip" -p "$port"
+  # UDPv4 with 4 MiB socket buffers, as shoal's own participants: with the default buffer
+  # (net.core.rmem_default, 208 KiB) the server's socket overflowed when 256 clients on 8 hosts
+  # announced themselves (35 000 datagrams dropped), and the world never matched them.
+  cat > "$out/discovery-server.xml" <<'XML'
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- Written by deploy/hosts/launch-host.sh: the discovery server's participant. Its id, address
+     and port come from fast-discovery-server's -i, -l and -p. -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>shoal_server_udp</transport_id>
+        <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="shoal_discovery_server" is_default_profile="true">
+      <rtps>
+        <userTransports><transport_id>shoal_server_udp</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <sendSocketBufferSize>4194304</sendSocketBufferSize>
+        <listenSocketBufferSize>4194304</listenSocketBufferSize>
+        <builtin>
+          <discovery_config><discoveryProtocol>SERVER</discoveryProtocol></discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>
+XML
+  start_proc discovery-server fast-discovery-server -i "$server_id" -l "$ip" -p "$port" -x "$out/discovery-server.xml"
   server_pid=$!
-  shoal_log "discovery server on $ip:$port (pid $server_pid)"
+  shoal_log "discovery server $server_id on $ip:$port (pid $server_pid)"
 fi
+# Sets pid_args to the next process's --participant-id (when ids are explicit).
+next_id=${first_participant_id:-0} pid_args=()
+next_participant() {
+  pid_args=()
+  [[ -n $first_participant_id ]] || return 0
+  pid_args=(--participant-id "$next_id")
+  next_id=$((next_id + 1))
+}
 if [[ -n ${want[observer]:-} ]]; then
-  start_proc observer "$SHOAL_BIN/shoal-observer" --out "$out" "${common[@]}"
+  observer_args=()
+  if ((mcap)); then observer_args+=(--mcap); fi
+  next_participant
+  start_proc observer "$SHOAL_BIN/shoal-observer" --out "$out" "${common[@]}" "${grace[@]}" "${pid_args[@]}" \
+    "${observer_args[@]}"
 fi
+world_pid_args=()
+[[ -n ${want[world]:-} ]] && { next_participant; world_pid_args=("${pid_args[@]}"); }
 params_args=()
 [[ -n $params ]] && params_args=(--params "$params")
+# --start-timeout is also how long an agent waits for its first view (its default: 120 s).
+[[ -n $start_timeout ]] && params_args+=(--start-timeout "$start_timeout")
+started=0
 for id in "${agent_ids[@]}"; do
-  start_proc "agent-$id" "$SHOAL_BIN/shoal-agent" --id "$id" --method "$method" "${params_args[@]}" "${common[@]}"
+  # Waves: hundreds of participants announcing themselves at once stall discovery.
+  if [[ -n $wave ]] && ((started > 0 && started % wave == 0)); then sleep "$wave_pause"; fi
+  started=$((started + 1))
+  next_participant
+  start_proc "agent-$id" "$SHOAL_BIN/shoal-agent" --id "$id" --method "$method" "${params_args[@]}" "${common[@]}" \
+    "${grace[@]}" "${pid_args[@]}"
 done
 if [[ -n ${want[world]:-} ]]; then
-  world_args=(--scenario "$scenario" --out "$out" "${common[@]}")
+  world_args=(--scenario "$scenario" --out "$out" "${common[@]}" "${world_pid_args[@]}")
   if ((realtime)); then
     world_args+=(--realtime)
     [[ -n $rate ]] && world_args+=(--rate "$rate")

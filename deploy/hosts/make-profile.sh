@@ -9,10 +9,12 @@
 #               (--peers IP,IP,...; include every host running shoal processes, this one too)
 #   server      no multicast: Fast DDS Discovery Server (`fastdds discovery`, fastdds-tools) at
 #               --server IP[:PORT] (default port 11811); run it with launch-host.sh --roles server
+#               --server A,B: redundant servers, the first with id 0, the second id 1 (--server-id),
+#               ...; every participant talks to all of them, so any one of them is enough
 #
 # Options:
 #   --peers IP,...        peers mode: the hosts' addresses
-#   --server IP[:PORT]    server mode: where the discovery server listens
+#   --server IP[:PORT],.. server mode: where the discovery servers listen (the i-th has id i)
 #   --interface IP        use only this local interface (multi-homed hosts); repeatable
 #   --max-per-host N      peers mode: participants on one host to reach (default 64; each one
 #                         has its own port, and Fast DDS only tries the first N)
@@ -21,7 +23,7 @@
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-usage() { sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,/^[^#]/{/^#/p}' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "make-profile: $*" >&2; exit 2; }
 
 mode="" out="" peers="" server="" base=$here/../qos/shoal.xml max_per_host=64 interfaces=()
@@ -52,17 +54,23 @@ case $mode in
     for p in "${peer_list[@]}"; do [[ $p =~ $ipv4 ]] || die "--peers: '$p' is not an IPv4 address"; done ;;
   server)
     [[ -n $server ]] || die "server mode needs --server IP[:PORT]"
-    server_ip=${server%%:*}
-    server_port=11811
-    [[ $server == *:* ]] && server_port=${server##*:}
-    [[ $server_ip =~ $ipv4 ]] || die "--server: '$server_ip' is not an IPv4 address"
-    [[ $server_port =~ ^[0-9]+$ ]] || die "--server: port '$server_port' is not a number" ;;
+    IFS=, read -r -a server_list <<<"$server"
+    servers=""  # "IP:PORT IP:PORT ...", the i-th being server id i
+    for one in "${server_list[@]}"; do
+      server_ip=${one%%:*}
+      server_port=11811
+      [[ $one == *:* ]] && server_port=${one##*:}
+      [[ $server_ip =~ $ipv4 ]] || die "--server: '$server_ip' is not an IPv4 address"
+      [[ $server_port =~ ^[0-9]+$ ]] && ((server_port < 65536)) || die "--server: port '$server_port' is not a port number"
+      servers+="${servers:+ }$server_ip:$server_port"
+    done
+    ((${#server_list[@]} <= 256)) || die "--server: at most 256 servers" ;;
   *) die "MODE must be multicast, peers or server" ;;
 esac
 for i in "${interfaces[@]}"; do [[ $i =~ $ipv4 ]] || die "--interface: '$i' is not an IPv4 address"; done
 command -v python3 >/dev/null || die "python3 is required"
 
-MODE=$mode PEERS=$peers SERVER_IP=${server_ip:-} SERVER_PORT=${server_port:-} MAX_PER_HOST=$max_per_host \
+MODE=$mode PEERS=$peers SERVERS=${servers:-} MAX_PER_HOST=$max_per_host \
 INTERFACES="${interfaces[*]}" python3 - "$base" "$out" <<'EOF'
 import os, re, sys
 import xml.etree.ElementTree as ET
@@ -130,11 +138,14 @@ elif mode == "server":
     disc.insert(0, proto)
     servers = ET.Element(q("discoveryServersList"))
     disc.insert(1, servers)
-    # The GUID prefix of `fastdds discovery -i 0`.
-    remote = ET.SubElement(servers, q("RemoteServer"), prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41")
-    udp = ET.SubElement(ET.SubElement(ET.SubElement(remote, q("metatrafficUnicastLocatorList")), q("locator")), q("udpv4"))
-    text(udp, "address", os.environ["SERVER_IP"])
-    text(udp, "port", os.environ["SERVER_PORT"])
+    # The GUID prefix of `fastdds discovery -i N`: the third octet is the server id.
+    for n, address in enumerate(os.environ["SERVERS"].split()):
+        ip, port = address.split(":")
+        remote = ET.SubElement(servers, q("RemoteServer"), prefix=f"44.53.{n:02x}.5f.45.50.52.4f.53.49.4d.41")
+        locators = ET.SubElement(remote, q("metatrafficUnicastLocatorList"))
+        udp = ET.SubElement(ET.SubElement(locators, q("locator")), q("udpv4"))
+        text(udp, "address", ip)
+        text(udp, "port", port)
 
 ET.indent(tree, space="  ")
 header = (f"<!-- Written by deploy/hosts/make-profile.sh ({mode}) from {os.path.basename(base)}: "

@@ -33,6 +33,10 @@ Options:
   --days D            validity of certificates, documents and CRL in days (default: 3650)
   --revoke NAME       revoke identity NAME (e.g. agent_5) in the CRL; repeatable; permanent
   --rtps-protection K NONE, SIGN or ENCRYPT for whole RTPS messages (default: SIGN)
+  --anonymous-subjects  identity subjects CN=p<16 hex> (a keyed hash of the role, key in ca/)
+                      instead of CN=world, CN=agent_5, ...: the subject travels in plaintext in
+                      DDS discovery (the identity token) and in the handshake; use with the
+                      programs' --participant-name anonymous. Switching reissues the identities
   --jobs J            parallel openssl processes (default: number of CPUs)
   --force             delete everything in DIR that this script made and start afresh
   -h, --help          this help
@@ -48,6 +52,7 @@ days=3650
 rtps_protection=SIGN
 jobs=$(nproc 2>/dev/null || echo 2)
 force=0
+anonymous=0
 revoke=()
 positional=()
 while (($#)); do
@@ -59,6 +64,7 @@ while (($#)); do
     --rtps-protection) (($# >= 2)) || die "--rtps-protection needs a value"; rtps_protection=$2; shift 2 ;;
     --jobs) (($# >= 2)) || die "--jobs needs a value"; jobs=$2; shift 2 ;;
     --force) force=1; shift ;;
+    --anonymous-subjects) anonymous=1; shift ;;
     --) shift; positional+=("$@"); break ;;
     -*) die "unknown option '$1' (see --help)" ;;
     *) positional+=("$1"); shift ;;
@@ -117,8 +123,17 @@ grants() {
   esac
 }
 
-subject_rfc2253() { echo "CN=$1,O=$org"; }   # most specific first, as RFC 2253 prints it
-subject_openssl() { echo "/O=$org/CN=$1"; }  # the same name in openssl's -subj syntax
+# The common name of identity NAME: NAME itself, or with --anonymous-subjects a keyed hash that
+# says nothing about the role to whoever lacks ca/subject.key (the CAs keep their names).
+subject_cn() {
+  if ((anonymous)) && [[ $1 != *_ca ]]; then
+    echo "p$(printf '%s' "$1" | openssl dgst -sha256 -hmac "$(<"$ca_dir/subject.key")" -r | cut -c1-16)"
+  else
+    echo "$1"
+  fi
+}
+subject_rfc2253() { echo "CN=$(subject_cn "$1"),O=$org"; }   # most specific first, as RFC 2253 prints it
+subject_openssl() { echo "/O=$org/CN=$(subject_cn "$1")"; }  # the same name in openssl's -subj syntax
 
 # ---- CAs ---------------------------------------------------------------------------------------
 write_openssl_config() {
@@ -176,6 +191,9 @@ make_ca() {  # make_ca NAME EXTENSIONS
 
 mkdir -p "$ca_dir"
 chmod 700 "$ca_dir"
+if ((anonymous)) && [[ ! -f $ca_dir/subject.key ]]; then
+  (umask 077 && openssl rand -hex 32 >"$ca_dir/subject.key")
+fi
 write_openssl_config
 [[ -f $ca_dir/index.txt ]] || : >"$ca_dir/index.txt"
 [[ -f $ca_dir/crlnumber ]] || echo 1000 >"$ca_dir/crlnumber"
@@ -189,6 +207,7 @@ fi
 { read -r not_before; read -r not_after; } <"$ca_dir/validity"
 
 identity_ca_sum=$(sha256sum <"$dir/identity_ca.cert.pem" | cut -c1-64)
+issued_stamp=$identity_ca_sum$( ((anonymous)) && echo " anonymous-subjects" || true)
 permissions_ca_sum=$(sha256sum <"$dir/permissions_ca.cert.pem" | cut -c1-64)
 
 # ---- documents ---------------------------------------------------------------------------------
@@ -226,6 +245,8 @@ write_governance() {
 EOF
 }
 
+grant_name() { subject_cn "$1"; }  # the permissions document travels in the handshake too
+
 write_permissions() {  # write_permissions NAME
   local name=$1 kind topic
   local -a pub=() sub=()
@@ -235,11 +256,11 @@ write_permissions() {  # write_permissions NAME
   done < <(grants "$name")
   cat <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Written by $SCRIPT_NAME: what $name may do. Exact topic names, everything else denied. -->
+<!-- Written by $SCRIPT_NAME: what $(grant_name "$name") may do. Exact topic names, everything else denied. -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
   <permissions>
-    <grant name="$name">
+    <grant name="$(grant_name "$name")">
       <subject_name>$(subject_rfc2253 "$name")</subject_name>
       <validity>
         <not_before>$not_before</not_before>
@@ -288,7 +309,7 @@ replace_if_changed() {
 make_identity() {
   local name=$1 d=$dir/$1
   mkdir -p "$d"
-  if ! [[ -f $d/cert.pem && -f $d/key.pem && -f $d/.issued_by && $(<"$d/.issued_by") == "$identity_ca_sum" ]]; then
+  if ! [[ -f $d/cert.pem && -f $d/key.pem && -f $d/.issued_by && $(<"$d/.issued_by") == "$issued_stamp" ]]; then
     openssl req -x509 -new -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -sha256 \
       -config "$ca_dir/openssl.cnf" -extensions identity_ext -days "$days" \
       -subj "$(subject_openssl "$name")" \
@@ -296,7 +317,7 @@ make_identity() {
       -keyout "$d/key.pem" -out "$d/cert.pem" 2>"$d/.openssl.log" \
       || { cat "$d/.openssl.log" >&2; return 1; }
     chmod 600 "$d/key.pem"
-    echo "$identity_ca_sum" >"$d/.issued_by"
+    echo "$issued_stamp" >"$d/.issued_by"
     rm -f "$d/.openssl.log"
   fi
   write_permissions "$name" >"$d/permissions.xml.new"

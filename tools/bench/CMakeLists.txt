@@ -28,3 +28,8 @@ if(SHOAL_BUILD_DDS)
   target_link_libraries(shoal-bench-sizes PRIVATE shoal::agent shoal::world shoal::contract_wire shoal::cli_support)
   shoal_warnings(shoal-bench-sizes)
 endif()
+
+# The controllers' CPU per robot-step, replayed from a run's views (no transport).
+add_executable(shoal-bench-controller controller_replay.cpp)
+target_link_libraries(shoal-bench-controller PRIVATE shoal::agent shoal::world shoal::cli_support)
+shoal_warnings(shoal-bench-controller)

@@ -28,7 +28,8 @@ rows=$(jq '.rows | length' "$out/bench.json")
 lines=$(grep -Ec '^\| [a-z]+ \| [a-z0-9_]+ \| [-0-9.e+]+ \|' "$out/bench.md")
 ((lines == rows)) || shoal_fail "bench.md has $lines figure lines for $rows rows"
 
-for key in binn_70_updates_per_s binn_70_vs_scalar binn_17_updates_per_s sim_13_grid_robot_steps_per_s \
+for key in binn_70_updates_per_s binn_70_vs_scalar binn_17_updates_per_s controller_13_ns_per_robot_step \
+           controller_13_ns_per_robot_step_float sim_13_grid_robot_steps_per_s \
            sim_13_brute_robot_steps_per_s sim_100_grid_robot_steps_per_s study_2x5_wall_s \
            lockstep_13_shoal_steps_per_s lockstep_13_harness_steps_per_s lockstep_13_shoal_vs_harness \
            lockstep_13_shoal_startup_s lockstep_13_shoal_pss_per_agent_mb lockstep_32_shoal_steps_per_s \

@@ -64,6 +64,16 @@ core_expect_exit2 "R_s disagrees with the scenario" "sensing_range: 7 m in the a
 write_scenario fast && echo "max_speed: 2" >>"$WORK/fast.yaml"
 core_expect_exit2 "V_max disagrees with the scenario" "max_speed: 1\.4 m/s in the agent's parameters, 2 m/s in the scenario" --scenario "$WORK/fast.yaml" --out "$WORK/r"
 
+# An arena whose Escape-robot map would not fit (1500 x 1500 neurons at 1 m
+# cells, over the 1e6 limit) is refused up front, not a std::bad_alloc later.
+write_scenario vast && sed -i 's/width: 20, height: 10/width: 1500, height: 1500/' "$WORK/vast.yaml"
+core_expect_exit2 "arena too large for the BINN map" \
+  "vast\.yaml:2: arena: the arena \(1500 m x 1500 m\) needs 2250000 neurons .*binn\.cell_size 1\.5 m or more" \
+  --scenario "$WORK/vast.yaml" --out "$WORK/r"
+"$SHOAL_BIN/shoal-sim" --scenario "$WORK/vast.yaml" --out "$WORK/vast-coarse" --quiet --no-pictures \
+  --set binn.cell_size=1.5 --set binn.r0=2.2 > /dev/null 2>&1 || shoal_fail "the vast arena with 1.5 m cells does not run"
+rm -rf "$WORK/vast-coarse"
+
 core_expect_exit2 "missing scenario file" "nonexistent" --scenario "$WORK/nonexistent.yaml" --out "$WORK/r"
 core_expect_exit2 "unknown method" "--method: 'teleport'" --scenario "$good" --method teleport --out "$WORK/r"
 core_expect_exit2 "missing --out" "out" --scenario "$good"

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Two agents with the same id: while agent 5 drives robot 5, a second process
-# joins as shoal-agent-5 and commands robot 5 at full speed every step (an
-# impostor), and a third, a real shoal-agent --id 5, joins as well. The world
+# Two agents with the same id: a real shoal-agent --id 5 (the twin) starts
+# beside agent 5, before the world; and while the first of them to answer
+# drives robot 5, a third process joins as shoal-agent-5 and commands robot 5
+# at full speed every step (an impostor). (The twin used to join mid-run, after
+# the impostor; a lock-step run can end before a late participant matches, and
+# then the twin waited for views that never came.) The world
 # accepts commands for an id from one writer only (the DDS writer GUID of the
 # first that spoke): it refuses both, says why in its log and in events.csv,
 # and the run's trajectories stay byte-identical to shoal-sim's.
@@ -17,13 +20,15 @@ scenario=$SHOAL_SOURCE/deploy/scenarios/static.yaml
 run=$dir/run victim=5
 
 "$SHOAL_BIN/shoal-sim" --scenario "$scenario" --out "$dir/sim" --quiet --no-pictures || shoal_fail "shoal-sim failed"
-faults_start_run "$run" "$scenario"
-faults_wait_log "$run/logs/world.log" "all 13 agents ready" 60 || shoal_fail "the run did not start"
-faults_start_fault_agent "$run" impostor "$victim" --impostor
-faults_wait_log "$run/logs/impostor.log" "first view" 30 || shoal_fail "the impostor never got a view"
+faults_start_observer "$run"
+for id in $(faults_robot_ids "$scenario"); do faults_start_agent "$run" "$id"; done
 "$SHOAL_BIN/shoal-agent" --id "$victim" --domain "$domain" > "$run/logs/twin.log" 2>&1 &
 twin=$!
 shoal_track "$twin"
+faults_start_world "$run" "$scenario"
+faults_wait_log "$run/logs/world.log" "all 13 agents ready" 60 || shoal_fail "the run did not start"
+faults_start_fault_agent "$run" impostor "$victim" --impostor
+faults_wait_log "$run/logs/impostor.log" "first view" 30 || shoal_fail "the impostor never got a view"
 
 faults_wait_exit "$world_pid" 180; rc=$?
 ((rc == 0)) || shoal_fail "the world exited $rc"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The fuzz targets without libFuzzer (shoal-fuzz-replay, any compiler): each
-# target runs its seed corpus and then generated inputs for a bounded time.
+# target runs its seed corpus and then generated inputs for a bounded time;
+# an input running over --input-timeout (10 s) fails and is saved too.
 #   controller  random bytes -> random SensorView sequences (5 methods)
 #   scenario    mutations of the paper scenarios and tests/data/bad/scenario
 #   params      mutations of the default parameters and tests/data/bad/params
@@ -29,6 +30,14 @@ run_target() {  # TARGET SEEDS...
   ((n > 0)) || shoal_fail "$target: no generated input ran"
   shoal_log "MEASURED replay $target: $(grep -oP 'fuzz-replay \S+: \K.*(?=, no property)' <<< "$out")"
 }
+
+# A hang is a finding: an input over --input-timeout (here 1 us, so the
+# first seed file) fails the run and is saved for replay.
+first=$(find "$src/deploy/scenarios" -type f | sort | head -1)
+"$SHOAL_BIN/shoal-fuzz-replay" --target scenario --input-timeout 0.000001 --crash-file "$dir/slow.bin" "$first" \
+  > "$dir/slow.log" 2>&1 && shoal_fail "an input over --input-timeout did not fail the run"
+grep -q "longer than --input-timeout" "$dir/slow.log" || shoal_fail "no timeout message: $(tail -2 "$dir/slow.log")"
+cmp -s "$first" "$dir/slow.bin" || shoal_fail "the slow input was not saved to --crash-file"
 
 run_target controller
 run_target scenario "$src/deploy/scenarios" "$src/tests/data/bad/scenario"

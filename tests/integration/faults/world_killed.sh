@@ -17,7 +17,11 @@ shoal_require_bins shoal-sim shoal-world shoal-agent shoal-observer
 mode=${FAULTS_MODE:-lockstep}
 shoal_alloc_domain domain || shoal_fail "no DDS domain id free"
 dir=$(shoal_test_dir "faults-world-killed-$mode")
-scenario=$SHOAL_SOURCE/deploy/scenarios/static.yaml
+# The default scenario runs on for t_max once escaped: a lock-step run of the
+# static one otherwise ends ~2 s in, which can be before the kill below.
+scenario=$dir/static-full-length.yaml
+sed 's/^end_after_escape: .*/end_after_escape: 1000/' "$SHOAL_SOURCE/deploy/scenarios/static.yaml" > "$scenario"
+grep -q '^end_after_escape: 1000' "$scenario" || shoal_fail "could not lengthen the scenario"
 run=$dir/run bound_ms=8000
 world_args=()
 [[ $mode == realtime ]] && world_args+=(--realtime --rate 4)

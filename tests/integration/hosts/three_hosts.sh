@@ -22,6 +22,7 @@ TEST_NAME=hosts_$mode$([[ $secure == 1 ]] && echo _secure || true)
 : "${SHOAL_BIN:?SHOAL_BIN must name the bin directory of the build (run the test through ctest)}"
 : "${SHOAL_SOURCE:?SHOAL_SOURCE must name the source tree (run the test through ctest)}"
 source "$SHOAL_SOURCE/tests/integration/lib.sh"
+source "$SHOAL_SOURCE/deploy/lib/netns.sh"
 fail() { echo "FAIL [$TEST_NAME]: $*" >&2; exit 1; }
 pass() { echo "ok   [$TEST_NAME]: $*"; }
 
@@ -45,24 +46,14 @@ subnet=10.$((RANDOM % 200 + 20)).$((RANDOM % 250)).
 launcher_pids=()
 
 cleanup() {
-  local pid ns
+  local pid
   for pid in "${launcher_pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
   for pid in "${launcher_pids[@]}"; do
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
     kill -KILL "$pid" 2>/dev/null || true
     wait "$pid" 2>/dev/null || true
   done
-  # Whatever still runs inside our namespaces is ours: stop it by PID before removing them.
-  for ns in "${hosts[@]}" "$sw"; do
-    if ip netns list | grep -qw "$ns"; then
-      for pid in $(ip netns pids "$ns" 2>/dev/null); do kill -KILL "$pid" 2>/dev/null || true; done
-      ip netns del "$ns" 2>/dev/null || true
-    fi
-  done
-  local left
-  left=$(ip netns list | grep -c "^$tag-" || true)
-  ((left == 0)) || echo "WARNING [$TEST_NAME]: $left namespaces could not be removed" >&2
-  if ip link show 2>/dev/null | grep -q "$tag"; then echo "WARNING [$TEST_NAME]: links named $tag* remain" >&2; fi
+  shoal_netns_cleanup "$tag" || echo "WARNING [$TEST_NAME]: namespaces or links of $tag remain" >&2
   [[ ${KEEP_WORK:-0} == 1 ]] && echo "work directory kept: $work" >&2 || rm -rf "$work"
 }
 trap cleanup EXIT
@@ -75,24 +66,10 @@ SHOAL_BIN=$SHOAL_BIN "$SHOAL_SOURCE/deploy/launch-local.sh" "$scenario" --domain
 pass "single-host lock-step reference run ($(jq .steps "$work/single/world.json") steps)"
 
 # --- the network: switch namespace with a bridge, one veth pair per host
-ip netns add "$sw"
-ip -n "$sw" link add br0 type bridge
-ip -n "$sw" link set br0 up
-ip -n "$sw" link set lo up
+shoal_netns_switch "$tag" || fail "cannot make the switch namespace $sw"
 for i in 1 2 3; do
-  ns=${hosts[$((i - 1))]}
-  ip netns add "$ns"
-  ip -n "$ns" link set lo up
-  ip -n "$ns" link add eth0 type veth peer name "p$i" netns "$sw"
-  ip -n "$sw" link set "p$i" master br0
-  ip -n "$sw" link set "p$i" up
-  ip -n "$ns" addr add "${subnet}$i/24" dev eth0
-  ip -n "$ns" link set eth0 up
-  if [[ $mode != multicast ]]; then
-    ip -n "$ns" link set eth0 multicast off
-  else
-    ip -n "$ns" route add 224.0.0.0/4 dev eth0
-  fi
+  shoal_netns_host "$tag" "h$i" "$i" "${subnet}$i" "$([[ $mode == multicast ]] && echo on || echo off)" \
+    || fail "cannot make host namespace $tag-h$i"
 done
 pass "three hosts ${subnet}1-3 on a bridge (namespaces $tag-*), multicast $([[ $mode != multicast ]] && echo off || echo on)"
 
@@ -161,7 +138,7 @@ done
 # bridge ports of the agent hosts carried at least one datagram per agent and step.
 steps=$(jq .steps "$work/h1/world.json")
 for i in 2 3; do
-  sent=$(ip -n "$sw" -s -j link show "p$i" | jq '.[0].stats64.tx.packets')
+  sent=$(shoal_netns_port_packets "$tag" "$i" tx)
   agents=$((i == 2 ? 7 : 6))
   ((sent >= steps * agents)) || fail "only $sent packets reached host $i for $steps steps of $agents agents"
   pass "host $i received $sent packets over the bridge ($steps steps x $agents agents)"

@@ -118,6 +118,19 @@ require_secure_runtime() {
     fail "deploy/launch-local.sh has no --secure option yet: this test needs it"
 }
 
+# wait_agents_ready RUN LAUNCHER_PID: wait (at most 180 s) until the world of the run in directory
+# RUN has every agent ("agents ready" in RUN/logs/world.log); fails the test, with the last lines
+# of $WORK/launch.log, when the launcher ends or the time runs out first.
+wait_agents_ready() {
+  local out=$1 launcher=$2 i
+  for ((i = 0; i < 1800; i++)); do
+    grep -q "agents ready" "$out/logs/world.log" 2>/dev/null && break
+    kill -0 "$launcher" 2>/dev/null || break
+    sleep 0.1
+  done
+  grep -q "agents ready" "$out/logs/world.log" 2>/dev/null || { tail -n 20 "$WORK/launch.log" >&2; fail "the run never started"; }
+}
+
 # launch NAME ARGS...: one distributed run through deploy/launch-local.sh on our domain, its run
 # directory $WORK/NAME; fails the test when the run fails. Wall time in $WORK/NAME.wall_s.
 launch() {

@@ -59,8 +59,15 @@ while read -r pid name; do
     cmp -s "$ca_key" "$d/$identity/key.pem" && fail "$name's key is a CA key"
   done
   ! grep -rlq "PRIVATE KEY" --exclude=key.pem "$d" || fail "$name's directory holds a private key outside key.pem"
-  dirs=$(cd "$d" && find . -mindepth 1 -type d | tr '\n' ' ')
-  [[ $dirs == "./$identity " ]] || fail "$name's directory holds identities: $dirs"
+  dirs=$(cd "$d" && find . -mindepth 1 -type d | sort | tr '\n' ' ')
+  if [[ $name == world ]]; then
+    # The agents' public certificates (to act on a CRL changed mid-run), nothing else.
+    [[ $dirs == "./peers ./world " ]] || fail "the world's directory holds: $dirs"
+    [[ $(cd "$d/peers" && ls | tr '\n' ' ') == "$(cd "$creds" && for c in agent_*/cert.pem; do echo "${c%/cert.pem}.cert.pem"; done | sort | tr '\n' ' ')" ]] ||
+      fail "the world's peers/ holds $(ls "$d/peers" | tr '\n' ' ')"
+  else
+    [[ $dirs == "./$identity " ]] || fail "$name's directory holds identities: $dirs"
+  fi
   [[ $(stat -c %a "$(dirname "$d")") == 700 ]] || fail "$(dirname "$d") is not private (mode $(stat -c %a "$(dirname "$d")"))"
   dir_of[$name]=$d
 done < "$out/logs/pids"

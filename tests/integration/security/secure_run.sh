@@ -25,6 +25,13 @@ expect "$WORK/secure/world.json" '.started == true and .lost_robots == [] and .m
 cmp "$WORK/plain/trajectories.csv" "$WORK/secure/trajectories.csv" ||
   fail "secure trajectories.csv differs from the plain run's"
 pass "secure trajectories.csv is byte-identical to the plain run's ($(wc -l <"$WORK/secure/trajectories.csv") lines)"
+# A secure observer ends without deleting its participant once the files are
+# written (deleting it mid-handshake with a refused peer once hung it for good).
+grep -q "exit 0 without deleting the participant (a secure run)" "$WORK/secure/logs/observer.log" ||
+  fail "the secure observer did not say it ended without deleting its participant: $(tail -n 1 "$WORK/secure/logs/observer.log")"
+grep -q "without deleting the participant" "$WORK/plain/logs/observer.log" &&
+  fail "the plain run's observer skipped its teardown (only a secure one should)"
+pass "the secure observer ended after writing its files without deleting its participant; the plain one tore down"
 
 # --secure is not decoration: with agent 6's permissions in agent 5's place the run must fail,
 # and agent 5 must say why (Fast DDS alone says only "initialization error").

@@ -98,7 +98,9 @@ expect "$WORK/plain-scan.json" '.files > 0 and .scans >= 10' "plain run: the sca
 expect "$WORK/plain-scan.json" '.seen.sensor_view_obstacle > 0' \
   "control: without DDS-Security the SensorView marker is readable in /dev/shm"
 
-scanned_run secure --secure "$creds"
+# Secure runs keep off shared memory by default (UDPv4 only): ask for it, to see that what it
+# carries is encrypted.
+scanned_run secure --secure "$creds" --transport shm
 expect "$WORK/secure/summary.json" '.complete == true' "secure real-time run complete"
 expect "$WORK/secure-scan.json" '.files > 0 and .scans >= 10 and .bytes_scanned > 0' \
   "secure run: the scanner read the run's shared-memory files"
