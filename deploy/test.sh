@@ -17,11 +17,12 @@ if [[ ${1:-} == -h || ${1:-} == --help ]]; then
   exit 0
 fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+# (checked before the install and the build, which take minutes)
+attempts=${SHOAL_TEST_ATTEMPTS:-2}
+[[ $attempts =~ ^[1-9]$ ]] || { echo "SHOAL_TEST_ATTEMPTS=$attempts: expected 1 to 9" >&2; exit 2; }
 "$root/deploy/install-deps.sh"
 "$root/deploy/build.sh"
 cd "${SHOAL_BUILD_DIR:-$root/build}"
-attempts=${SHOAL_TEST_ATTEMPTS:-2}
-[[ $attempts =~ ^[1-9]$ ]] || { echo "SHOAL_TEST_ATTEMPTS=$attempts: expected 1 to 9" >&2; exit 2; }
 rc=0
 ctest --output-on-failure -L unit -j"$(nproc)" "$@" || rc=$?
 log=$(mktemp)

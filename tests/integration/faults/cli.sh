@@ -93,6 +93,13 @@ for script in "$SHOAL_SOURCE"/deploy/*.sh "$SHOAL_SOURCE"/deploy/*/*.sh; do
 done
 ((scripts >= 10)) || fail_case "only $scripts deploy scripts found"
 shoal_log "$scripts deploy scripts: --help checked"
+# A bad SHOAL_TEST_ATTEMPTS is refused before test.sh installs or builds anything.
+log=$dir/test-attempts.log
+SHOAL_TEST_ATTEMPTS=x SHOAL_BUILD_DIR=$dir/no-build timeout 10 bash "$SHOAL_SOURCE/deploy/test.sh" > "$log" 2>&1 < /dev/null
+rc=$?
+if ((rc != 2)) || ! grep -q 'SHOAL_TEST_ATTEMPTS=x: expected 1 to 9' "$log" || [[ -e $dir/no-build ]]; then
+  fail_case "deploy/test.sh with SHOAL_TEST_ATTEMPTS=x: exit $rc, expected 2 and its message: $(head -c 300 "$log")"
+fi
 shoal_assert_no_leftovers "$domain"
 
 if ((${#failures[@]})); then
