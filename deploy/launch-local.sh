@@ -41,7 +41,9 @@
 # --restart-crashed K: an agent that crashes (a core-dumping signal) while the
 # world runs is started again 5 s later (the dead participant's lease), up to
 # K times per agent (default 0: a crash fails the run). Its new participant claims the robot back (a rejoin in
-# world.json); the crash stays in the log and its backtrace is kept.
+# world.json); the crash stays in the log and its backtrace is kept. Without
+# --transport it comes back over UDP only: Fast DDS 2.9.1's shared memory does
+# not survive a crashed process (docs/faults.md).
 #
 # It ends by printing the run's summary on stdout (success, escape time,
 # energy, collisions, lost members, ...: the lines shoal-sim prints).
@@ -433,6 +435,15 @@ process_ended() {  # PID RC
     echo "--- restarted by launch-local.sh after exit $rc" >> "$out/logs/$name.log"
     local -a cmd
     eval "cmd=(${cmd_of[$name]})"
+    # Over UDP only where the run has Fast DDS's default transports: a process
+    # that takes a crashed one's shared-memory port can match and never receive,
+    # even after the lease (the zombie port's segment is removed while the
+    # others still write to it: Fast-DDS #2811, #5053, #4728). A Discovery
+    # Server profile is UDPv4 only already.
+    if [[ -z $transport ]] && ((!discovery_server)); then
+      cmd+=(--transport udp)
+      shoal_log "$name restarts over UDP only (Fast DDS 2.9.1's shared memory does not survive a crashed process)"
+    fi
     start_delay=$restart_delay start_proc "$name" "${cmd[@]}"
   fi
   return 0

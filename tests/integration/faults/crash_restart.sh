@@ -53,6 +53,7 @@ launch once 1
 ((rc == 0)) || { tail -n 20 "$run.launch.log" >&2; shoal_fail "the launcher exited $rc after one contained crash"; }
 grep -q "agent-3 exited with 139" "$run.launch.log" || shoal_fail "the crash is not in the launcher's log"
 grep -q "restarting agent-3 in 5 s (restart 1 of at most 1)" "$run.launch.log" || shoal_fail "no restart in the launcher's log"
+grep -q "agent-3 restarts over UDP only" "$run.launch.log" || shoal_fail "the restarted agent did not come back over UDP only"
 grep -q -- "--- crashing thread" "$run/logs/agent-3.backtrace-1.txt" || shoal_fail "the crash's backtrace was not kept"
 jq -e '.started and .lost_robots == [] and ([.losses[] | select(.robot == 3 and .rejoined_step != null)] | length == 1)' \
   "$run/world.json" > /dev/null || shoal_fail "robot 3 was not lost then rejoined: $(jq -c '{lost_robots, losses}' "$run/world.json")"
