@@ -211,16 +211,18 @@ spawned() {
   echo "$1 $2" >> "$out/pids"
 }
 
-# Polls the mean agent PSS every 2 s while PID lives; prints the largest mean seen.
+# Polls the mean agent PSS while PID lives, every 0.1 s for the first 3 s and every 2 s after
+# (a --quick run at N = 13 can end within 2 s of its start: twice in one CI run no poll saw an
+# agent); prints the largest mean seen.
 watch_pss() {  # PID PATTERN PIDFILE_OR_EMPTY PIDS...
-  local watched=$1 pattern=$2 pidfile=$3 best=0 m pids
+  local watched=$1 pattern=$2 pidfile=$3 best=0 m pids polls=0
   shift 3
   while shoal_alive "$watched"; do
     if [[ -n $pidfile ]]; then pids=$(awk '{print $1}' "$pidfile" 2> /dev/null); else pids="$*"; fi
     # shellcheck disable=SC2086
     m=$(mean_pss_kb "$pattern" $pids)
     [[ -n $m ]] && ((m > best)) && best=$m
-    sleep 2
+    if ((polls++ < 30)); then sleep 0.1; else sleep 2; fi
   done
   echo "$best"
 }
